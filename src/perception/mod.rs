@@ -1,0 +1,3 @@
+//! Perception: simulated RGB-D scenes of RoboCup@Work objects, segmentation, recognition and
+//! the geometric checks that answer the planner's external predicates. Must not depend on
+//! clingo or the C+ frontend; it is reached only through [`crate::oracle::Oracle`].
