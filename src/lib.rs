@@ -6,5 +6,7 @@
 //! sees point clouds. See ARCHITECTURE.md for the code map.
 
 pub mod cli;
+pub mod cplus;
+pub mod diag;
 pub mod oracle;
 pub mod perception;

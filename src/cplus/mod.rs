@@ -1,0 +1,8 @@
+//! The C+ frontend: from text to a checked action description.
+//!
+//! `parse` turns one file into syntax; `load` reads a description from its files (includes,
+//! macros); `check` resolves names and sorts into a [`check::Description`]; `translate` turns
+//! that into an ASP program for the solver.
+
+pub mod syntax;
+pub mod parse;

@@ -1,0 +1,226 @@
+//! Source files and located diagnostics.
+//!
+//! Every error a user can cause names the file, line and column and shows the offending text,
+//! so the frontend records a [`Span`] on everything it builds and reports problems as
+//! [`Diagnostic`]s into a [`Diagnostics`] list instead of stopping at the first one. Rendering
+//! (snippet and caret) is miette's.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Index of a file in a [`SourceMap`].
+pub type FileId = u32;
+
+/// A byte range in one source file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct Span {
+    pub file: FileId,
+    pub lo: u32,
+    pub hi: u32,
+}
+
+impl Span {
+    pub fn new(file: FileId, lo: usize, hi: usize) -> Self {
+        Span { file, lo: lo as u32, hi: hi as u32 }
+    }
+
+    /// The smallest span covering both (same file assumed).
+    pub fn to(self, other: Span) -> Span {
+        Span { file: self.file, lo: self.lo.min(other.lo), hi: self.hi.max(other.hi) }
+    }
+}
+
+/// One loaded source file.
+pub struct SourceFile {
+    pub path: PathBuf,
+    /// The name shown in diagnostics (the path as the user gave it).
+    pub name: String,
+    pub text: Arc<str>,
+}
+
+/// All files read in one run, so spans can be turned back into file:line:col.
+#[derive(Default)]
+pub struct SourceMap {
+    files: Vec<SourceFile>,
+}
+
+impl SourceMap {
+    pub fn add(&mut self, path: &Path, name: String, text: String) -> FileId {
+        self.files.push(SourceFile { path: path.to_path_buf(), name, text: text.into() });
+        (self.files.len() - 1) as FileId
+    }
+
+    pub fn file(&self, id: FileId) -> &SourceFile {
+        &self.files[id as usize]
+    }
+
+    pub fn text(&self, span: Span) -> &str {
+        let f = self.file(span.file);
+        &f.text[span.lo as usize..span.hi as usize]
+    }
+
+    /// 1-based line and column of the start of a span.
+    pub fn line_col(&self, span: Span) -> (usize, usize) {
+        let text = &self.file(span.file).text;
+        let before = &text[..(span.lo as usize).min(text.len())];
+        let line = before.matches('\n').count() + 1;
+        let col = before.rfind('\n').map_or(before.len(), |i| before.len() - i - 1) + 1;
+        (line, col)
+    }
+
+    /// `file:line:col` of a span.
+    pub fn locate(&self, span: Span) -> String {
+        let (l, c) = self.line_col(span);
+        format!("{}:{l}:{c}", self.file(span.file).name)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+/// A problem found in the input, with where it is.
+#[derive(Clone, Debug)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    pub message: String,
+    pub span: Option<Span>,
+    /// Text under the caret.
+    pub label: Option<String>,
+    pub help: Option<String>,
+}
+
+impl Diagnostic {
+    pub fn error(span: impl Into<Option<Span>>, message: impl Into<String>) -> Self {
+        Diagnostic { severity: Severity::Error, message: message.into(), span: span.into(), label: None, help: None }
+    }
+
+    pub fn warning(span: impl Into<Option<Span>>, message: impl Into<String>) -> Self {
+        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(span, message) }
+    }
+
+    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+        self.label = Some(label.into());
+        self
+    }
+
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+}
+
+/// Diagnostics collected during one run, in the order found.
+#[derive(Default, Debug)]
+pub struct Diagnostics {
+    pub list: Vec<Diagnostic>,
+}
+
+impl Diagnostics {
+    pub fn push(&mut self, d: Diagnostic) {
+        self.list.push(d);
+    }
+
+    pub fn error(&mut self, span: impl Into<Option<Span>>, message: impl Into<String>) {
+        self.push(Diagnostic::error(span, message));
+    }
+
+    pub fn warning(&mut self, span: impl Into<Option<Span>>, message: impl Into<String>) {
+        self.push(Diagnostic::warning(span, message));
+    }
+
+    pub fn has_errors(&self) -> bool {
+        self.list.iter().any(|d| d.severity == Severity::Error)
+    }
+
+    pub fn error_count(&self) -> usize {
+        self.list.iter().filter(|d| d.severity == Severity::Error).count()
+    }
+
+    /// `--strict`: every warning becomes an error.
+    pub fn make_strict(&mut self) {
+        for d in &mut self.list {
+            d.severity = Severity::Error;
+        }
+    }
+
+    /// Render every diagnostic with its snippet, for stderr.
+    pub fn render(&self, sources: &SourceMap) -> String {
+        self.list.iter().map(|d| render(d, sources)).collect()
+    }
+}
+
+/// The miette view of one diagnostic.
+#[derive(Debug)]
+struct Report {
+    message: String,
+    severity: miette::Severity,
+    src: Option<miette::NamedSource<Arc<str>>>,
+    labels: Vec<miette::LabeledSpan>,
+    help: Option<String>,
+}
+
+impl fmt::Display for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for Report {}
+
+impl miette::Diagnostic for Report {
+    fn severity(&self) -> Option<miette::Severity> {
+        Some(self.severity)
+    }
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.src.as_ref().map(|s| s as &dyn miette::SourceCode)
+    }
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+        if self.labels.is_empty() { None } else { Some(Box::new(self.labels.iter().cloned())) }
+    }
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        self.help.as_ref().map(|h| Box::new(h) as Box<dyn fmt::Display>)
+    }
+}
+
+/// Render one diagnostic: a `file:line:col: severity: message` line that tools can grep,
+/// followed by miette's snippet with a caret.
+pub fn render(d: &Diagnostic, sources: &SourceMap) -> String {
+    let sev = match d.severity {
+        Severity::Error => "error",
+        Severity::Warning => "warning",
+    };
+    let mut out = match d.span {
+        Some(s) => format!("{}: {sev}: {}\n", sources.locate(s), d.message),
+        None => format!("{sev}: {}\n", d.message),
+    };
+    if let Some(span) = d.span {
+        let file = sources.file(span.file);
+        let report = Report {
+            message: d.message.clone(),
+            severity: match d.severity {
+                Severity::Error => miette::Severity::Error,
+                Severity::Warning => miette::Severity::Warning,
+            },
+            src: Some(miette::NamedSource::new(file.name.clone(), file.text.clone())),
+            labels: vec![miette::LabeledSpan::new(
+                Some(d.label.clone().unwrap_or_else(|| "here".into())),
+                span.lo as usize,
+                (span.hi - span.lo).max(1) as usize,
+            )],
+            help: d.help.clone(),
+        };
+        let handler = miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor())
+            .with_context_lines(1);
+        let mut s = String::new();
+        if handler.render_report(&mut s, &report).is_ok() {
+            out.push_str(&s);
+        }
+    } else if let Some(h) = &d.help {
+        out.push_str(&format!("  help: {h}\n"));
+    }
+    out
+}
