@@ -10,3 +10,4 @@ pub mod cplus;
 pub mod diag;
 pub mod oracle;
 pub mod perception;
+pub mod solve;

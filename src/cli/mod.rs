@@ -1,8 +1,17 @@
 //! Command-line interface: argument parsing and dispatch. Each subcommand lives in its own
 //! module and only turns library results into text, JSON and exit codes.
 
+mod solve;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
+
+/// The input was wrong (syntax, sorts, files): diagnostics are on stderr.
+pub const EXIT_INPUT: u8 = 1;
+/// The run hit `--timeout` before an answer; the output says UNKNOWN.
+pub const EXIT_TIMEOUT: u8 = 3;
+/// Something failed inside causeway or clingo.
+pub const EXIT_INTERNAL: u8 = 4;
 
 #[derive(Parser)]
 #[command(name = "causeway", version, about = "C+ action descriptions on answer-set solving")]
@@ -12,9 +21,17 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Answer a query of a C+ description.
+    Solve(solve::SolveArgs),
+    /// Print the ASP program a description translates to.
+    Translate(solve::TranslateArgs),
+}
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {}
+    match cli.command {
+        Command::Solve(a) => solve::run_solve(a),
+        Command::Translate(a) => solve::run_translate(a),
+    }
 }

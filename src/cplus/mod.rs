@@ -4,5 +4,11 @@
 //! macros); `check` resolves names and sorts into a [`check::Description`]; `translate` turns
 //! that into an ASP program for the solver.
 
-pub mod syntax;
+pub mod check;
+pub mod desc;
+pub mod eval;
+pub mod load;
 pub mod parse;
+pub mod read;
+pub mod syntax;
+pub mod translate;

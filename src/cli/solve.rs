@@ -1,0 +1,239 @@
+//! `causeway solve` and `causeway translate`: one query of a C+ description.
+
+use super::{EXIT_INPUT, EXIT_INTERNAL, EXIT_TIMEOUT};
+use crate::cplus::check::CheckOptions;
+use crate::cplus::desc::{Description, MaxStep, Query};
+use crate::cplus::read::read_description;
+use crate::cplus::translate::{Encoding, Program, translate};
+use crate::diag::{Diagnostics, SourceMap};
+use crate::solve::{Answer, Outcome, SolveOptions, solve};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+#[derive(Args, Debug, Clone)]
+pub struct InputArgs {
+    /// C+ files, read in order as one description.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// The query label to answer (default: query 0, else the first query).
+    #[arg(long, short = 'q')]
+    pub query: Option<String>,
+    /// Treat warnings (skipped junk, dropped clingo 3 directives) as errors.
+    #[arg(long)]
+    pub strict: bool,
+    /// Translation variant.
+    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
+    pub encoding: EncodingArg,
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum, PartialEq, Eq)]
+pub enum EncodingArg {
+    Standard,
+    Pairwise,
+}
+
+impl From<EncodingArg> for Encoding {
+    fn from(e: EncodingArg) -> Self {
+        match e {
+            EncodingArg::Standard => Encoding::Standard,
+            EncodingArg::Pairwise => Encoding::PairwiseUniqueness,
+        }
+    }
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Args, Debug)]
+pub struct SolveArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// Number of models at the answer length (0 = all).
+    #[arg(long, short = 'n', default_value_t = 1)]
+    pub models: usize,
+    /// Override the query's maxstep: `N`, `A..B` or `A..infinity`.
+    #[arg(long)]
+    pub maxstep: Option<String>,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Give up after this many seconds; the result is UNKNOWN.
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    /// Print solver statistics (text format; JSON always has them).
+    #[arg(long)]
+    pub stats: bool,
+    /// Options passed to clingo, e.g. "--heuristic=Domain -t 2".
+    #[arg(long, allow_hyphen_values = true)]
+    pub solver_args: Option<String>,
+}
+
+#[derive(Args, Debug)]
+pub struct TranslateArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+}
+
+/// A description read and translated for one query, or the exit code of the failure.
+pub struct Prepared {
+    pub desc: Description,
+    pub sources: SourceMap,
+    pub query: Option<Query>,
+    pub program: Program,
+    pub translate_s: f64,
+}
+
+pub fn prepare(input: &InputArgs, check: &CheckOptions, need_query: bool) -> Result<Prepared, ExitCode> {
+    let t0 = Instant::now();
+    let (desc, sources, mut diags) = read_description(&input.files, check, input.strict);
+    let query = if diags.has_errors() { None } else { pick_query(&desc, input.query.as_deref(), &mut diags) };
+    if need_query && query.is_none() && !diags.has_errors() {
+        diags.error(None, "the description has no query; add `:- query …` or choose one with --query");
+    }
+    let program = if diags.has_errors() {
+        Program::default()
+    } else {
+        translate(&desc, query.as_ref(), &sources, input.encoding.into(), &mut diags)
+    };
+    eprint!("{}", diags.render(&sources));
+    if diags.has_errors() {
+        let n = diags.error_count();
+        eprintln!("causeway: {n} error{} in the input", if n == 1 { "" } else { "s" });
+        return Err(ExitCode::from(EXIT_INPUT));
+    }
+    Ok(Prepared { desc, sources, query, program, translate_s: t0.elapsed().as_secs_f64() })
+}
+
+fn pick_query(desc: &Description, label: Option<&str>, diags: &mut Diagnostics) -> Option<Query> {
+    match label {
+        Some(l) => match desc.query(l) {
+            Some(q) => Some(q.clone()),
+            None => {
+                let labels: Vec<&str> = desc.queries.iter().map(|q| q.label.as_str()).collect();
+                diags.error(None, format!("no query with label {l}; the description has: {}", labels.join(", ")));
+                None
+            }
+        },
+        None => desc.query("0").or(desc.queries.first()).cloned(),
+    }
+}
+
+pub fn parse_maxstep(s: &str) -> Result<MaxStep, String> {
+    let bad = || format!("bad --maxstep `{s}`: expected N, A..B or A..infinity");
+    match s.split_once("..") {
+        None => s.trim().parse().map(MaxStep::Exact).map_err(|_| bad()),
+        Some((a, b)) => {
+            let a = a.trim().parse().map_err(|_| bad())?;
+            let b = b.trim();
+            if b == "infinity" {
+                Ok(MaxStep::Range(a, None))
+            } else {
+                let b: u32 = b.parse().map_err(|_| bad())?;
+                if b < a { Err(bad()) } else { Ok(MaxStep::Range(a, Some(b))) }
+            }
+        }
+    }
+}
+
+pub fn run_translate(args: TranslateArgs) -> ExitCode {
+    match prepare(&args.input, &CheckOptions::default(), false) {
+        Ok(p) => {
+            print!("{}", p.program.text());
+            ExitCode::SUCCESS
+        }
+        Err(code) => code,
+    }
+}
+
+pub fn run_solve(args: SolveArgs) -> ExitCode {
+    let start = Instant::now();
+    let p = match prepare(&args.input, &CheckOptions::default(), true) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let query = p.query.clone().expect("prepare checked the query");
+    let maxstep = match args.maxstep.as_deref().map(parse_maxstep).transpose() {
+        Ok(m) => m.unwrap_or(query.maxstep.clone()),
+        Err(e) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let solver_args = args.solver_args.as_deref().map(|s| s.split_whitespace().map(String::from).collect()).unwrap_or_default();
+    let opts = SolveOptions {
+        models: args.models,
+        maxstep,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        solver_args,
+    };
+    let mut answer = match solve(&p.desc, &p.program, &opts, None) {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("causeway: internal error: {e}");
+            return ExitCode::from(EXIT_INTERNAL);
+        }
+    };
+    answer.stats.translate_s = p.translate_s;
+    answer.stats.total_s = start.elapsed().as_secs_f64();
+    match args.format {
+        Format::Json => println!("{}", answer_json(&query.label, &answer)),
+        Format::Text => print_text(&query.label, &answer, args.stats),
+    }
+    if answer.outcome == Outcome::Unknown { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
+}
+
+pub fn answer_json(label: &str, a: &Answer) -> serde_json::Value {
+    let s = &a.stats;
+    json!({
+        "query": label,
+        "result": a.outcome.as_str(),
+        "maxstep": a.maxstep,
+        "tried": a.tried,
+        "model_count": a.models.len(),
+        "exhausted": a.exhausted,
+        "models": a.models.iter().map(|m| json!({"states": m.states, "actions": m.actions})).collect::<Vec<_>>(),
+        "stats": {
+            "translate_s": s.translate_s, "ground_s": s.ground_s, "solve_s": s.solve_s, "total_s": s.total_s,
+            "atoms": s.atoms, "rules": s.rules, "choices": s.choices, "conflicts": s.conflicts,
+        },
+    })
+}
+
+fn print_text(label: &str, a: &Answer, stats: bool) {
+    println!("% Query {label}");
+    let failed: Vec<u32> = match a.maxstep {
+        Some(m) => a.tried.iter().copied().filter(|&t| t != m).collect(),
+        None if a.outcome == Outcome::Unsatisfiable => a.tried.clone(),
+        None => a.tried[..a.tried.len().saturating_sub(1)].to_vec(),
+    };
+    for t in failed {
+        println!("No solution with maxstep {t}.");
+    }
+    for (i, m) in a.models.iter().enumerate() {
+        println!("\nSolution {}:\n", i + 1);
+        for (t, state) in m.states.iter().enumerate() {
+            println!("{t}:  {}\n", state.join("  "));
+            if let Some(acts) = m.actions.get(t) {
+                println!("ACTIONS:  {}\n", acts.join("  "));
+            }
+        }
+    }
+    let count = if a.exhausted { a.models.len().to_string() } else { format!("{}+", a.models.len()) };
+    match a.outcome {
+        Outcome::Satisfiable => println!("SATISFIABLE  Models: {count}  Maxstep: {}", a.maxstep.unwrap_or(0)),
+        Outcome::Unsatisfiable => println!("UNSATISFIABLE"),
+        Outcome::Unknown => println!("UNKNOWN (timed out)"),
+    }
+    if stats {
+        let s = &a.stats;
+        println!(
+            "Time: total {:.3}s (translate {:.3}s, ground {:.3}s, solve {:.3}s)\nAtoms: {}  Rules: {}  Choices: {}  Conflicts: {}",
+            s.total_s, s.translate_s, s.ground_s, s.solve_s, s.atoms, s.rules, s.choices, s.conflicts
+        );
+    }
+}

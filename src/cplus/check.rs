@@ -1,0 +1,1248 @@
+//! Name resolution and sort checking: loaded statements to a [`Description`].
+//!
+//! Sorts, objects and constants are global to a description (CCalc lets a file declare objects
+//! of a sort after laws that use it); variable declarations take effect from where they stand.
+//! Every law is reduced to the primitive `caused H if G after A` here, so the translator knows
+//! one law shape only. Problems are collected, not thrown, so one run reports many.
+
+use super::desc::*;
+use super::eval::ground_int;
+use super::load::Loaded;
+use super::syntax::{self, BinOp, Expr, ExprKind, KindRef, LawForm, ObjectItem, SortRef, Statement};
+use crate::diag::{Diagnostic, Diagnostics, Span};
+use crate::oracle::Value;
+use std::collections::{BTreeMap, HashMap, HashSet};
+
+/// What the checker needs to know beyond the files.
+#[derive(Default, Clone)]
+pub struct CheckOptions {
+    /// Predicates answered by an oracle, as `(name, arity)`.
+    pub oracle_predicates: Vec<(String, usize)>,
+}
+
+pub fn check(loaded: &Loaded, opts: &CheckOptions, diags: &mut Diagnostics) -> Description {
+    let mut c = Checker::new(opts, diags);
+    c.declarations(&loaded.statements);
+    c.body(&loaded.statements);
+    c.desc
+}
+
+struct Checker<'a> {
+    desc: Description,
+    diags: &'a mut Diagnostics,
+    sort_ids: HashMap<String, SortId>,
+    member_sets: Vec<HashSet<Value>>,
+    const_ids: HashMap<(String, usize), ConstId>,
+    /// Object constructors `p(posInteger) :: peg`: name/arity → argument domains.
+    constructors: HashMap<(String, usize), Vec<Domain>>,
+    objects: HashSet<String>,
+    variables: HashMap<String, Domain>,
+    all_variables: HashMap<String, Domain>,
+    asp_predicates: HashSet<(String, usize)>,
+    oracle_predicates: HashSet<(String, usize)>,
+    /// Sorts of constants (`A :: exogenousAction`), with a constant of that kind.
+    kind_sorts: HashMap<SortId, ConstId>,
+    fresh: usize,
+}
+
+/// Variables met while checking one law or query item.
+#[derive(Default)]
+struct Scope {
+    free: BTreeMap<String, Domain>,
+    bound: Vec<HashMap<String, Domain>>,
+    conditions: Vec<Formula>,
+    allow_stamps: bool,
+    allow_predicates: bool,
+}
+
+impl<'a> Checker<'a> {
+    fn new(opts: &CheckOptions, diags: &'a mut Diagnostics) -> Self {
+        let mut c = Checker {
+            desc: Description::default(),
+            diags,
+            sort_ids: HashMap::new(),
+            member_sets: Vec::new(),
+            const_ids: HashMap::new(),
+            constructors: HashMap::new(),
+            objects: HashSet::new(),
+            variables: HashMap::new(),
+            all_variables: HashMap::new(),
+            asp_predicates: HashSet::new(),
+            oracle_predicates: opts.oracle_predicates.iter().cloned().collect(),
+            kind_sorts: HashMap::new(),
+            fresh: 0,
+        };
+        let b = c.add_sort("boolean");
+        c.desc.sorts[b].members = vec![Value::Id("true".into()), Value::Id("false".into())];
+        for (name, h) in [("step", HorizonSort::Step), ("astep", HorizonSort::ActionStep)] {
+            let s = c.add_sort(name);
+            c.desc.sorts[s].horizon = Some(h);
+        }
+        c
+    }
+
+    fn add_sort(&mut self, name: &str) -> SortId {
+        if let Some(&id) = self.sort_ids.get(name) {
+            return id;
+        }
+        self.desc.sorts.push(Sort { name: name.to_string(), members: Vec::new(), horizon: None });
+        self.member_sets.push(HashSet::new());
+        let id = self.desc.sorts.len() - 1;
+        self.sort_ids.insert(name.to_string(), id);
+        id
+    }
+
+    fn boolean(&self) -> Domain {
+        Domain { sort: self.sort_ids["boolean"], none: false }
+    }
+
+    fn int(&mut self, e: &Expr) -> Option<i64> {
+        let max_additive = self.desc.max_additive;
+        let v = ground_int(e, &|n| (n == "maxAdditive").then_some(max_additive).flatten());
+        if v.is_none() {
+            self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros");
+        }
+        v
+    }
+
+    // ------------------------------------------------------------------ declarations
+
+    fn declarations(&mut self, statements: &[syntax::Stmt]) {
+        let mut edges = Vec::new();
+        let mut objects = Vec::new();
+        let mut constants = Vec::new();
+        for s in statements {
+            match &s.node {
+                Statement::Sorts { names, edges: e } => {
+                    for (n, _) in names {
+                        self.add_sort(n);
+                    }
+                    edges.extend(e.iter().cloned());
+                }
+                Statement::Objects(groups) => objects.extend(groups.iter().cloned()),
+                Statement::Constants(groups) => constants.extend(groups.iter().cloned()),
+                Statement::MaxAdditive(e) => {
+                    let v = ground_int(e, &|_| None);
+                    match v {
+                        Some(v) => self.desc.max_additive = Some(v),
+                        None => self.diags.error(e.span, "`maxAdditive` must be a ground integer"),
+                    }
+                }
+                Statement::Variables(groups) => {
+                    for (vars, sort) in groups {
+                        if let Some(d) = self.domain_quiet(sort) {
+                            for (v, _) in vars {
+                                self.all_variables.entry(v.clone()).or_insert(d);
+                            }
+                        }
+                    }
+                }
+                Statement::Asp { text, .. } => self.asp_predicates.extend(defined_predicates(text)),
+                _ => {}
+            }
+        }
+        self.sort_members(&edges, &objects);
+        for (sigs, kind) in &constants {
+            for sig in sigs {
+                self.declare_constant(sig, kind);
+            }
+        }
+        self.resolve_attributes(&constants);
+    }
+
+    /// Compute every sort's members: its own objects, constructor instances, and its subsorts'.
+    fn sort_members(&mut self, edges: &[syntax::SortEdge], groups: &[(Vec<ObjectItem>, String, Span)]) {
+        let mut subs: HashMap<SortId, Vec<SortId>> = HashMap::new();
+        for e in edges {
+            let (a, b) = (self.add_sort(&e.sup.0), self.add_sort(&e.sub.0));
+            subs.entry(a).or_default().push(b);
+        }
+        let mut own: HashMap<SortId, Vec<(ObjectItem, Span)>> = HashMap::new();
+        for (items, sort, span) in groups {
+            let Some(&id) = self.sort_ids.get(sort) else {
+                self.diags.error(*span, format!("undeclared sort `{sort}`"));
+                continue;
+            };
+            for i in items {
+                own.entry(id).or_default().push((i.clone(), *span));
+            }
+        }
+        let n = self.desc.sorts.len();
+        let mut state = vec![0u8; n]; // 0 todo, 1 in progress, 2 done
+        for s in 0..n {
+            self.members_of(s, &subs, &own, &mut state);
+        }
+    }
+
+    fn members_of(
+        &mut self,
+        s: SortId,
+        subs: &HashMap<SortId, Vec<SortId>>,
+        own: &HashMap<SortId, Vec<(ObjectItem, Span)>>,
+        state: &mut Vec<u8>,
+    ) {
+        if state[s] != 0 {
+            return;
+        }
+        state[s] = 1;
+        let mut members = std::mem::take(&mut self.desc.sorts[s].members);
+        for (item, span) in own.get(&s).into_iter().flatten() {
+            match item {
+                ObjectItem::Range { lo, hi, .. } => {
+                    if let (Some(a), Some(b)) = (self.int(lo), self.int(hi)) {
+                        if b - a > 10_000_000 {
+                            self.diags.error(*span, format!("range {a}..{b} is too large"));
+                            continue;
+                        }
+                        members.extend((a..=b).map(Value::Int));
+                    }
+                }
+                ObjectItem::Name(sig) if sig.args.is_empty() => {
+                    self.objects.insert(sig.name.clone());
+                    members.push(Value::Id(sig.name.clone()));
+                }
+                ObjectItem::Name(sig) => {
+                    let mut doms = Vec::new();
+                    for a in &sig.args {
+                        if let SortRef::Named { name, .. } = a {
+                            if let Some(&id) = self.sort_ids.get(name) {
+                                if state[id] == 1 {
+                                    self.diags.error(sig.span, format!("object constructor `{}` is defined in terms of its own sort", sig.name));
+                                    continue;
+                                }
+                                self.members_of(id, subs, own, state);
+                            }
+                        }
+                        match self.domain(a) {
+                            Some(d) => doms.push(d),
+                            None => continue,
+                        }
+                    }
+                    if doms.len() != sig.args.len() {
+                        continue;
+                    }
+                    let mut tuples: Vec<Vec<Value>> = vec![vec![]];
+                    for d in &doms {
+                        let vals = self.domain_values(*d);
+                        tuples = tuples
+                            .into_iter()
+                            .flat_map(|t| vals.iter().map(move |v| [t.clone(), vec![v.clone()]].concat()))
+                            .collect();
+                    }
+                    members.extend(tuples.into_iter().map(|t| Value::App(sig.name.clone(), t)));
+                    self.constructors.insert((sig.name.clone(), doms.len()), doms);
+                }
+            }
+        }
+        for &sub in subs.get(&s).into_iter().flatten() {
+            if state[sub] == 1 {
+                let name = self.desc.sorts[s].name.clone();
+                self.diags.error(None, format!("sort `{name}` is its own subsort"));
+                continue;
+            }
+            self.members_of(sub, subs, own, state);
+            members.extend(self.desc.sorts[sub].members.iter().cloned());
+        }
+        let mut seen = HashSet::new();
+        members.retain(|m| seen.insert(m.clone()));
+        self.member_sets[s] = seen;
+        self.desc.sorts[s].members = members;
+        state[s] = 2;
+    }
+
+    fn domain_values(&self, d: Domain) -> Vec<Value> {
+        let mut v = self.desc.sorts[d.sort].members.clone();
+        if d.none {
+            v.push(Value::Id("none".into()));
+        }
+        v
+    }
+
+    fn domain_quiet(&mut self, s: &SortRef) -> Option<Domain> {
+        match s {
+            SortRef::Named { name, none, .. } => self.sort_ids.get(name).map(|&sort| Domain { sort, none: *none }),
+            SortRef::Range { .. } => None,
+        }
+    }
+
+    fn domain(&mut self, s: &SortRef) -> Option<Domain> {
+        match s {
+            SortRef::Named { name, none, span } => match self.sort_ids.get(name) {
+                Some(&sort) => Some(Domain { sort, none: *none }),
+                None => match self.kind_sort(name) {
+                    Some(sort) => Some(Domain { sort, none: *none }),
+                    None => {
+                        self.diags.error(*span, format!("undeclared sort `{name}`"));
+                        None
+                    }
+                },
+            },
+            SortRef::Range { lo, hi, .. } => {
+                let (a, b) = (self.int(lo)?, self.int(hi)?);
+                let name = format!("{a}..{b}");
+                let fresh = !self.sort_ids.contains_key(&name);
+                let sort = self.add_sort(&name);
+                if fresh {
+                    let members: Vec<Value> = (a..=b).map(Value::Int).collect();
+                    self.member_sets[sort] = members.iter().cloned().collect();
+                    self.desc.sorts[sort].members = members;
+                }
+                Some(Domain { sort, none: false })
+            }
+        }
+    }
+
+    /// A variable declared over a constant kind (`A :: exogenousAction`) ranges over the
+    /// constants of that kind: a sort whose members are their ground instances.
+    fn kind_sort(&mut self, kind: &str) -> Option<SortId> {
+        let ids: Vec<ConstId> = (0..self.desc.constants.len())
+            .filter(|&i| kind_name_matches(kind, self.desc.constants[i].kind))
+            .collect();
+        let &proxy = ids.first()?;
+        let sort = self.add_sort(kind);
+        let mut members = Vec::new();
+        for id in ids {
+            let c = self.desc.constants[id].clone();
+            let mut tuples: Vec<Vec<Value>> = vec![vec![]];
+            for d in &c.args {
+                let vals = self.domain_values(*d);
+                tuples = tuples.into_iter().flat_map(|t| vals.iter().map(move |v| [t.clone(), vec![v.clone()]].concat())).collect();
+            }
+            members.extend(tuples.into_iter().map(|t| if t.is_empty() { Value::Id(c.name.clone()) } else { Value::App(c.name.clone(), t) }));
+        }
+        self.member_sets[sort] = members.iter().cloned().collect();
+        self.desc.sorts[sort].members = members;
+        self.kind_sorts.insert(sort, proxy);
+        Some(sort)
+    }
+
+    fn declare_constant(&mut self, sig: &syntax::Signature, kind: &KindRef) {
+        let args: Option<Vec<Domain>> = sig.args.iter().map(|a| self.domain(a)).collect();
+        let Some(args) = args else { return };
+        let boolean = self.boolean();
+        let (kind, domain) = match kind {
+            KindRef::Bare(s) => match self.domain(s) {
+                Some(d) => (ConstKind::Rigid, d),
+                None => return,
+            },
+            KindRef::Attribute { sort, .. } => {
+                let d = match sort {
+                    Some(s) => match self.domain(s) {
+                        Some(d) => d,
+                        None => return,
+                    },
+                    None => boolean,
+                };
+                // The action is resolved once every constant is declared.
+                (ConstKind::Attribute { of: usize::MAX }, Domain { none: true, ..d })
+            }
+            KindRef::Named { name, sort, span } => {
+                let k = match name.as_str() {
+                    "simpleFluent" => ConstKind::SimpleFluent,
+                    "inertialFluent" => ConstKind::InertialFluent,
+                    "sdFluent" => ConstKind::SdFluent,
+                    "rigid" => ConstKind::Rigid,
+                    "action" => ConstKind::Action,
+                    "exogenousAction" => ConstKind::ExogenousAction,
+                    "abAction" => ConstKind::AbAction,
+                    "additiveFluent" => ConstKind::AdditiveFluent,
+                    "additiveAction" => ConstKind::AdditiveAction,
+                    other => {
+                        self.diags.push(
+                            Diagnostic::error(*span, format!("unknown constant kind `{other}`")).with_help(
+                                "kinds are simpleFluent, inertialFluent, sdFluent, rigid, action, exogenousAction, \
+                                 abAction, attribute(s) of a, additiveFluent, additiveAction, or a bare sort",
+                            ),
+                        );
+                        return;
+                    }
+                };
+                let d = match sort {
+                    Some(s) => match self.domain(s) {
+                        Some(d) => d,
+                        None => return,
+                    },
+                    None => boolean,
+                };
+                if matches!(k, ConstKind::AdditiveFluent | ConstKind::AdditiveAction) && sort.is_none() {
+                    self.diags.error(*span, "an additive constant needs an integer sort, e.g. additiveFluent(0..10)");
+                    return;
+                }
+                (k, d)
+            }
+        };
+        let key = (sig.name.clone(), args.len());
+        if let Some(&old) = self.const_ids.get(&key) {
+            let prev = &self.desc.constants[old];
+            if prev.kind != kind || prev.domain != domain || prev.args != args {
+                self.diags.error(sig.span, format!("constant `{}/{}` is declared twice, differently", sig.name, args.len()));
+            }
+            return;
+        }
+        let boolean_sort = self.sort_ids["boolean"];
+        self.desc.constants.push(Constant {
+            name: sig.name.clone(),
+            args,
+            kind,
+            domain,
+            boolean: domain.sort == boolean_sort && !domain.none,
+            span: sig.span,
+        });
+        self.const_ids.insert(key, self.desc.constants.len() - 1);
+    }
+
+    fn resolve_attributes(&mut self, groups: &[(Vec<syntax::Signature>, KindRef)]) {
+        for (sigs, kind) in groups {
+            let KindRef::Attribute { of, .. } = kind else { continue };
+            let Some(&action) = self.const_ids.get(&(of.name.clone(), of.args.len())) else {
+                self.diags.error(of.span, format!("attribute of undeclared action `{}/{}`", of.name, of.args.len()));
+                continue;
+            };
+            if !self.desc.constants[action].is_action() {
+                self.diags.error(of.span, format!("`{}` is not an action, so it cannot have attributes", of.name));
+            }
+            for sig in sigs {
+                if let Some(&id) = self.const_ids.get(&(sig.name.clone(), sig.args.len())) {
+                    let n = self.desc.constants[action].args.len();
+                    if self.desc.constants[id].args.len() < n {
+                        self.diags.error(sig.span, format!("attribute `{}` must repeat the arguments of `{}`", sig.name, of.name));
+                    }
+                    self.desc.constants[id].kind = ConstKind::Attribute { of: action };
+                }
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ laws and queries
+
+    fn body(&mut self, statements: &[syntax::Stmt]) {
+        for s in statements {
+            if let Statement::Law(law) = &s.node {
+                self.declare_abnormality(law);
+            }
+            if let Statement::Variables(groups) = &s.node {
+                for (vars, sort) in groups {
+                    if let Some(d) = self.domain(sort) {
+                        for (v, _) in vars {
+                            self.variables.insert(v.clone(), d);
+                        }
+                    }
+                }
+            }
+        }
+        self.variables.clear();
+        for s in statements {
+            match &s.node {
+                Statement::Variables(groups) => {
+                    for (vars, sort) in groups {
+                        if let Some(d) = self.domain_quiet(sort).or_else(|| self.domain(sort)) {
+                            for (v, _) in vars {
+                                self.variables.insert(v.clone(), d);
+                            }
+                        }
+                    }
+                }
+                Statement::Law(law) => self.law(law),
+                Statement::Query(items) => self.query(items, s.span),
+                Statement::NmQuery => self.diags.warning(s.span, "`nmquery` is not supported; skipped"),
+                Statement::NoConcurrency { strong } => self.desc.noconcurrency = Some(*strong),
+                Statement::Asp { language, text, text_span } => self.asp(language, text, *text_span),
+                Statement::Show(items) | Statement::Hide(items) => {
+                    let show = matches!(s.node, Statement::Show(_));
+                    for i in items {
+                        let name = i.as_app().map(|(n, _)| n.to_string());
+                        let name = match name.as_deref() {
+                            Some("all" | "atoms") => None,
+                            _ => name,
+                        };
+                        self.desc.shows.push(ShowPattern { show, name });
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn asp(&mut self, language: &str, text: &str, span: Span) {
+        if language != "asp" {
+            self.diags.warning(span, format!("`begin_{language}` blocks are not supported; dropped"));
+            return;
+        }
+        // clingo 3 display directives (`#hide h(eql(…))`) are not clingo 5 syntax and only
+        // affected display in the old toolchain.
+        let mut kept = String::new();
+        for stmt in split_asp_statements(text) {
+            let t = stmt.trim_start();
+            if t.starts_with("#hide") || (t.starts_with("#show") && !t.contains('/') && !t.contains(':')) {
+                continue;
+            }
+            kept.push_str(stmt);
+        }
+        if kept.len() != text.len() && !kept.trim().is_empty() || kept.trim().is_empty() && !text.trim().is_empty() {
+            self.diags.warning(span, "clingo 3 `#hide`/`#show` directives in an ASP block dropped (clingo 5 syntax differs)");
+        }
+        if !kept.trim().is_empty() {
+            self.desc.asp.push(AspBlock { text: kept, span });
+        }
+    }
+
+    /// CCalc declares `ab` in `… unless ab` itself: an abnormality that is false unless caused,
+    /// an action in dynamic laws, a fluent in static ones.
+    fn declare_abnormality(&mut self, law: &syntax::Law) {
+        let Some(ab) = &law.unless else { return };
+        let Some((name, args)) = ab.as_app() else { return };
+        if self.const_ids.contains_key(&(name.to_string(), args.len())) {
+            return;
+        }
+        let mut doms = Vec::new();
+        for a in args {
+            match &a.strip().kind {
+                ExprKind::Var(v) => match self.variables.get(v).or_else(|| self.all_variables.get(v)) {
+                    Some(d) => doms.push(*d),
+                    None => return,
+                },
+                _ => {
+                    self.diags.error(a.span, "arguments of an undeclared abnormality constant must be variables");
+                    return;
+                }
+            }
+        }
+        let dynamic = law.after.is_some()
+            || matches!(law.form, LawForm::Causes | LawForm::MayCause | LawForm::Increments | LawForm::Decrements | LawForm::Nonexecutable);
+        let boolean = self.boolean();
+        self.desc.constants.push(Constant {
+            name: name.to_string(),
+            args: doms,
+            kind: if dynamic { ConstKind::AbAction } else { ConstKind::AbFluent },
+            domain: boolean,
+            boolean: true,
+            span: ab.span,
+        });
+        self.const_ids.insert((name.to_string(), args.len()), self.desc.constants.len() - 1);
+    }
+
+    fn law(&mut self, law: &syntax::Law) {
+        if law.form == LawForm::Fact && contains_stamp(&law.head) {
+            self.diags.warning(
+                law.span,
+                "time-stamped formula outside a query (CCalc ignored it); skipped",
+            );
+            return;
+        }
+        let mut sc = Scope::default();
+        let Some(bodies) = self.law_body(law, &mut sc) else { return };
+        if let Some(w) = &law.where_ {
+            sc.allow_predicates = true;
+            if let Some(f) = self.formula(w, &mut sc) {
+                sc.conditions.push(f);
+            }
+        }
+        let vars: Vec<(String, Domain)> = sc.free.into_iter().collect();
+        for body in bodies {
+            self.desc.laws.push(CheckedLaw { span: law.span, body, vars: vars.clone(), condition: sc.conditions.clone() });
+        }
+    }
+
+    fn law_body(&mut self, law: &syntax::Law, sc: &mut Scope) -> Option<Vec<LawBody>> {
+        let mut cond = match &law.if_ {
+            Some(g) => self.formula(g, sc)?,
+            None => Formula::True,
+        };
+        let mut prior = match &law.after {
+            Some(h) => Some(self.formula(h, sc)?),
+            None => None,
+        };
+        let action = match &law.action {
+            Some(a) => Some(self.formula(a, sc)?),
+            None => None,
+        };
+        if let Some(ab) = &law.unless {
+            let f = self.formula(ab, sc)?;
+            let not_ab = Formula::Not(Box::new(f));
+            let dynamic = prior.is_some() || action.is_some() || law.form == LawForm::Nonexecutable;
+            if dynamic && law.form != LawForm::Nonexecutable {
+                prior = Some(and(prior.unwrap_or(Formula::True), not_ab));
+            } else {
+                cond = and(cond, not_ab);
+            }
+        }
+        let head_expr = &law.head;
+        use LawForm::*;
+        let each = |heads: Vec<Head>, cond: &Formula, prior: &Option<Formula>| -> Vec<LawBody> {
+            heads.into_iter().map(|head| LawBody::Causal { head, cond: cond.clone(), prior: prior.clone() }).collect()
+        };
+        Some(match law.form {
+            Caused | Fact => each(self.heads(head_expr, sc, false)?, &cond, &prior),
+            PossiblyCaused | Default => each(self.heads(head_expr, sc, true)?, &cond, &prior),
+            Exogenous | Inertial | Rigid => {
+                let c = self.constant_term(head_expr, sc)?;
+                let dom = self.desc.constants[c.id].domain;
+                let v = self.fresh_var(sc, dom);
+                let atom = Formula::Atom(c.clone(), v.clone());
+                match law.form {
+                    Exogenous => vec![LawBody::Causal { head: Head::Default(c, v), cond, prior }],
+                    Inertial => vec![LawBody::Causal {
+                        head: Head::Default(c, v),
+                        cond: Formula::True,
+                        prior: Some(and(atom, and(cond, prior.unwrap_or(Formula::True)))),
+                    }],
+                    _ => vec![LawBody::Causal {
+                        head: Head::False,
+                        cond: Formula::Not(Box::new(atom.clone())),
+                        prior: Some(atom),
+                    }],
+                }
+            }
+            Nonexecutable => {
+                let a = self.formula(head_expr, sc)?;
+                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(and(and(a, cond), prior.unwrap_or(Formula::True))) }]
+            }
+            Constraint => {
+                if law.if_.is_some() {
+                    self.diags.error(law.span, "`constraint F` takes no `if` part; use `constraint F after G` or `caused false if …`");
+                    return None;
+                }
+                let f = self.formula(head_expr, sc)?;
+                vec![LawBody::Causal { head: Head::False, cond: and(Formula::Not(Box::new(f)), cond), prior }]
+            }
+            Always => {
+                let f = self.formula(head_expr, sc)?;
+                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(and(Formula::Not(Box::new(f)), cond)) }]
+            }
+            Impossible | Never => {
+                let f = self.formula(head_expr, sc)?;
+                vec![LawBody::Causal { head: Head::False, cond: and(f, cond), prior }]
+            }
+            Causes | MayCause => {
+                let a = action.unwrap();
+                let mut bodies = Vec::new();
+                for head in self.heads(head_expr, sc, law.form == MayCause)? {
+                    let action_head = match &head {
+                        Head::Atom(c, _) | Head::Default(c, _) => self.desc.constants[c.id].is_action(),
+                        Head::False => false,
+                    };
+                    bodies.push(if action_head {
+                        LawBody::Causal { head, cond: and(a.clone(), cond.clone()), prior: prior.clone() }
+                    } else {
+                        let p = and(and(a.clone(), cond.clone()), prior.clone().unwrap_or(Formula::True));
+                        LawBody::Causal { head, cond: Formula::True, prior: Some(p) }
+                    });
+                }
+                bodies
+            }
+            Increments | Decrements => {
+                let target = self.constant_term(head_expr, sc)?;
+                if !self.desc.constants[target.id].is_additive() {
+                    self.diags.error(head_expr.span, format!("`{}` is not an additive constant", self.desc.constants[target.id].name));
+                    return None;
+                }
+                let amount = self.term(law.amount.as_ref()?, None, sc)?;
+                let amount = if law.form == Decrements { Term::Neg(Box::new(amount)) } else { amount };
+                vec![LawBody::Increment { action: action.unwrap(), target, amount, cond }]
+            }
+        })
+    }
+
+    /// The heads of a law: a conjunction of atoms in the head stands for one law per atom.
+    fn heads(&mut self, e: &Expr, sc: &mut Scope, default: bool) -> Option<Vec<Head>> {
+        match &e.strip().kind {
+            ExprKind::Bin(BinOp::And, a, b) => {
+                let mut h = self.heads(a, sc, default)?;
+                h.extend(self.heads(b, sc, default)?);
+                Some(h)
+            }
+            _ => Some(vec![self.head(e, sc, default)?]),
+        }
+    }
+
+    fn head(&mut self, e: &Expr, sc: &mut Scope, default: bool) -> Option<Head> {
+        let f = self.formula(e, sc)?;
+        let (c, v) = match f {
+            Formula::False if !default => return Some(Head::False),
+            Formula::Atom(c, v) => (c, v),
+            Formula::Not(inner) => match *inner {
+                Formula::Atom(c, Term::Obj(v, _)) if self.desc.constants[c.id].boolean => {
+                    let flipped = if v == "true" { "false" } else { "true" };
+                    (c, Term::Obj(flipped.into(), vec![]))
+                }
+                _ => {
+                    self.diags.error(e.span, "the head of a law must be an atom `c=v`, a Boolean literal or `false`");
+                    return None;
+                }
+            },
+            _ => {
+                self.diags.error(e.span, "the head of a law must be an atom `c=v`, a Boolean literal or `false`");
+                return None;
+            }
+        };
+        Some(if default { Head::Default(c, v) } else { Head::Atom(c, v) })
+    }
+
+    fn query(&mut self, items: &[syntax::QueryItem], span: Span) {
+        let mut label = "0".to_string();
+        let mut maxstep = None;
+        let mut formulas = Vec::new();
+        for item in items {
+            match item {
+                syntax::QueryItem::Label(l, _) => label = l.clone(),
+                syntax::QueryItem::MaxStep { lo, hi, span } => {
+                    let to_step = |c: &mut Self, e: &Expr| -> Option<u32> {
+                        let v = c.int(e)?;
+                        if v < 0 {
+                            c.diags.error(*span, "maxstep cannot be negative");
+                            return None;
+                        }
+                        u32::try_from(v).ok()
+                    };
+                    let Some(a) = to_step(self, lo) else { continue };
+                    maxstep = Some(match hi {
+                        None => MaxStep::Exact(a),
+                        Some(None) => MaxStep::Range(a, None),
+                        Some(Some(h)) => match to_step(self, h) {
+                            Some(b) if b >= a => MaxStep::Range(a, Some(b)),
+                            Some(b) => {
+                                self.diags.error(*span, format!("empty maxstep range {a}..{b}"));
+                                continue;
+                            }
+                            None => continue,
+                        },
+                    });
+                }
+                syntax::QueryItem::Formula(e) => {
+                    let mut sc = Scope { allow_stamps: true, ..Scope::default() };
+                    if let Some(f) = self.formula(e, &mut sc) {
+                        if !contains_stamp(e) && self.mentions_time_dependent(&f) {
+                            self.diags.error(e.span, "a query item about fluents or actions needs a time stamp, e.g. `0: F` or `maxstep: F`");
+                            continue;
+                        }
+                        let mut f = f;
+                        for c in sc.conditions.drain(..) {
+                            f = and(f, c);
+                        }
+                        formulas.push(QueryItem { formula: f, vars: sc.free.into_iter().collect(), span: e.span });
+                    }
+                }
+            }
+        }
+        if self.desc.queries.iter().any(|q| q.label == label) {
+            self.diags.warning(span, format!("a second query with label {label}; the first one is used"));
+            return;
+        }
+        self.desc.queries.push(Query {
+            label,
+            maxstep: maxstep.unwrap_or(MaxStep::Range(0, None)),
+            items: formulas,
+            span,
+        });
+    }
+
+    fn mentions_time_dependent(&self, f: &Formula) -> bool {
+        let mut found = false;
+        visit_atoms(f, &mut |c| found |= !self.desc.constants[c].is_rigid());
+        found
+    }
+
+    // ------------------------------------------------------------------ formulas and terms
+
+    fn formula(&mut self, e: &Expr, sc: &mut Scope) -> Option<Formula> {
+        let span = e.span;
+        match &e.kind {
+            ExprKind::Group(a) => self.formula(a, sc),
+            ExprKind::Neg(a) => Some(Formula::Not(Box::new(self.formula(a, sc)?))),
+            ExprKind::Bin(op, a, b) => match op {
+                BinOp::And => Some(and(self.formula(a, sc)?, self.formula(b, sc)?)),
+                BinOp::Or => Some(Formula::Or(vec![self.formula(a, sc)?, self.formula(b, sc)?])),
+                BinOp::Implies => {
+                    let (x, y) = (self.formula(a, sc)?, self.formula(b, sc)?);
+                    Some(Formula::Or(vec![Formula::Not(Box::new(x)), y]))
+                }
+                BinOp::Iff => {
+                    let (x, y) = (self.formula(a, sc)?, self.formula(b, sc)?);
+                    Some(and(
+                        Formula::Or(vec![Formula::Not(Box::new(x.clone())), y.clone()]),
+                        Formula::Or(vec![Formula::Not(Box::new(y)), x]),
+                    ))
+                }
+                BinOp::Stamp => {
+                    if !sc.allow_stamps {
+                        self.diags.error(span, "time stamps `k: F` are only allowed in queries");
+                        return None;
+                    }
+                    let t = self.term(a, None, sc)?;
+                    Some(Formula::At(t, Box::new(self.formula(b, sc)?)))
+                }
+                op if op.is_comparison() => self.comparison(*op, a, b, sc),
+                _ => {
+                    self.diags.error(span, "expected a formula, found an arithmetic expression");
+                    None
+                }
+            },
+            ExprKind::Quant(binders, body) => {
+                let mut groups: Vec<(bool, Vec<(String, Domain)>)> = Vec::new();
+                let mut frame = HashMap::new();
+                for b in binders {
+                    let Some(d) = self.variable_domain(&b.var) else {
+                        self.diags.error(b.span, format!("undeclared variable `{}`", b.var));
+                        return None;
+                    };
+                    frame.insert(b.var.clone(), d);
+                    match groups.last_mut() {
+                        Some((k, vs)) if *k == b.forall => vs.push((b.var.clone(), d)),
+                        _ => groups.push((b.forall, vec![(b.var.clone(), d)])),
+                    }
+                }
+                sc.bound.push(frame);
+                let f = self.formula(body, sc);
+                sc.bound.pop();
+                let mut f = f?;
+                for (forall, vars) in groups.into_iter().rev() {
+                    f = Formula::Quant { forall, vars, body: Box::new(f) };
+                }
+                Some(f)
+            }
+            ExprKind::Ident(n) if n == "true" => Some(Formula::True),
+            ExprKind::Ident(n) if n == "false" => Some(Formula::False),
+            ExprKind::Ident(_) | ExprKind::App(..) => {
+                let (name, args) = e.as_app().unwrap();
+                if let Some(&id) = self.const_ids.get(&(name.to_string(), args.len())) {
+                    let c = self.const_args(id, args, sc)?;
+                    if !self.desc.constants[id].boolean {
+                        self.diags.push(
+                            Diagnostic::error(span, format!("`{name}` is not Boolean, so it is not a formula by itself"))
+                                .with_help(format!("write `{}=v` for a value v", self.desc.constants[id].name)),
+                        );
+                        return None;
+                    }
+                    return Some(Formula::Atom(c, Term::Obj("true".into(), vec![])));
+                }
+                let key = (name.to_string(), args.len());
+                let oracle = self.oracle_predicates.contains(&key);
+                if sc.allow_predicates && (oracle || self.asp_predicates.contains(&key)) {
+                    let args = args.iter().map(|a| self.term(a, None, sc)).collect::<Option<Vec<_>>>()?;
+                    return Some(Formula::Pred { name: name.to_string(), args, oracle });
+                }
+                self.undeclared(span, name, args.len(), sc.allow_predicates);
+                None
+            }
+            ExprKind::Var(v) => {
+                let d = self.variable_domain(v);
+                match d.and_then(|d| Some((d, self.kind_sorts.get(&d.sort).copied()?))) {
+                    Some((domain, proxy)) => {
+                        self.term(e, None, sc)?;
+                        Some(Formula::VarAtom { var: v.clone(), domain, proxy, value: Term::Obj("true".into(), vec![]) })
+                    }
+                    None => {
+                        self.diags.error(span, format!("variable `{v}` used as a formula"));
+                        None
+                    }
+                }
+            }
+            ExprKind::Int(_) | ExprKind::Param(_) => {
+                self.diags.error(span, "expected a formula");
+                None
+            }
+        }
+    }
+
+    fn undeclared(&mut self, span: Span, name: &str, arity: usize, in_where: bool) {
+        let other_arities: Vec<usize> = self.const_ids.keys().filter(|(n, _)| n == name).map(|(_, a)| *a).collect();
+        let d = if let Some(a) = other_arities.first() {
+            Diagnostic::error(span, format!("`{name}` takes {a} argument{}, not {arity}", if *a == 1 { "" } else { "s" }))
+        } else if in_where {
+            Diagnostic::error(span, format!("`{name}/{arity}` is neither a constant nor a predicate of the program or an oracle"))
+                .with_help("define it in a `:- begin_asp.` block, or register an oracle that answers it")
+        } else {
+            Diagnostic::error(span, format!("undeclared identifier `{name}`"))
+        };
+        self.diags.push(d);
+    }
+
+    fn comparison(&mut self, op: BinOp, a: &Expr, b: &Expr, sc: &mut Scope) -> Option<Formula> {
+        // `A == move(H,P)` with `A :: exogenousAction` compares constants as terms (CCalc's `==`).
+        let kind_var = |c: &Self, e: &Expr| match &e.strip().kind {
+            ExprKind::Var(v) => c.variable_domain(v).is_some_and(|d| c.kind_sorts.contains_key(&d.sort)),
+            _ => false,
+        };
+        if kind_var(self, a) || kind_var(self, b) {
+            let x = self.constant_name(a, sc)?;
+            let y = self.constant_name(b, sc)?;
+            let cmp = match op {
+                BinOp::Eq => Cmp::Eq,
+                BinOp::Neq => Cmp::Neq,
+                BinOp::Lt | BinOp::TermLt => Cmp::Lt,
+                BinOp::Gt | BinOp::TermGt => Cmp::Gt,
+                BinOp::Le | BinOp::TermLe => Cmp::Le,
+                _ => Cmp::Ge,
+            };
+            return Some(Formula::Cmp(cmp, x, y));
+        }
+        let is_const = |c: &Self, e: &Expr| e.as_app().is_some_and(|(n, args)| c.const_ids.contains_key(&(n.to_string(), args.len())));
+        if matches!(op, BinOp::Eq | BinOp::Neq) && (is_const(self, a) || is_const(self, b)) {
+            let (c, v) = if is_const(self, a) { (a, b) } else { (b, a) };
+            let ct = self.constant_term(c, sc)?;
+            let dom = self.desc.constants[ct.id].domain;
+            let v = self.term(v, Some(dom), sc)?;
+            let atom = Formula::Atom(ct, v);
+            return Some(if op == BinOp::Eq { atom } else { Formula::Not(Box::new(atom)) });
+        }
+        let x = self.term(a, None, sc)?;
+        let y = self.term(b, None, sc)?;
+        let cmp = match op {
+            BinOp::Eq => Cmp::Eq,
+            BinOp::Neq => Cmp::Neq,
+            BinOp::Lt | BinOp::TermLt => Cmp::Lt,
+            BinOp::Gt | BinOp::TermGt => Cmp::Gt,
+            BinOp::Le | BinOp::TermLe => Cmp::Le,
+            _ => Cmp::Ge,
+        };
+        Some(Formula::Cmp(cmp, x, y))
+    }
+
+    /// A constant application as a term naming the constant (not its value).
+    fn constant_name(&mut self, e: &Expr, sc: &mut Scope) -> Option<Term> {
+        if let Some((name, args)) = e.as_app() {
+            if self.const_ids.contains_key(&(name.to_string(), args.len())) {
+                let c = self.constant_term(e, sc)?;
+                return Some(Term::Obj(self.desc.constants[c.id].name.clone(), c.args));
+            }
+        }
+        self.term(e, None, sc)
+    }
+
+    fn constant_term(&mut self, e: &Expr, sc: &mut Scope) -> Option<ConstTerm> {
+        let Some((name, args)) = e.as_app() else {
+            self.diags.error(e.span, "expected a constant");
+            return None;
+        };
+        match self.const_ids.get(&(name.to_string(), args.len())) {
+            Some(&id) => self.const_args(id, args, sc),
+            None => {
+                self.undeclared(e.span, name, args.len(), false);
+                None
+            }
+        }
+    }
+
+    fn const_args(&mut self, id: ConstId, args: &[Expr], sc: &mut Scope) -> Option<ConstTerm> {
+        let doms = self.desc.constants[id].args.clone();
+        let args = args.iter().zip(doms).map(|(a, d)| self.term(a, Some(d), sc)).collect::<Option<Vec<_>>>()?;
+        Some(ConstTerm { id, args })
+    }
+
+    fn variable_domain(&self, v: &str) -> Option<Domain> {
+        let declared = self.variables.get(v).or_else(|| self.all_variables.get(v)).copied();
+        // Cplus2ASP declares a variable `V_s` for every sort `s`.
+        declared.or_else(|| {
+            let sort = self.sort_ids.get(v.strip_prefix("V_")?)?;
+            Some(Domain { sort: *sort, none: false })
+        })
+    }
+
+    fn fresh_var(&mut self, sc: &mut Scope, d: Domain) -> Term {
+        self.fresh += 1;
+        let name = format!("V'{}", self.fresh);
+        sc.free.insert(name.clone(), d);
+        Term::Var(name)
+    }
+
+    fn term(&mut self, e: &Expr, expected: Option<Domain>, sc: &mut Scope) -> Option<Term> {
+        let span = e.span;
+        let t = match &e.kind {
+            ExprKind::Group(a) => return self.term(a, expected, sc),
+            ExprKind::Int(n) => Term::Int(*n),
+            ExprKind::Var(v) => {
+                let bound = sc.bound.iter().rev().find_map(|f| f.get(v).copied());
+                let d = match bound.or_else(|| self.variable_domain(v)) {
+                    Some(d) => d,
+                    None => {
+                        self.diags.error(span, format!("undeclared variable `{v}`"));
+                        return None;
+                    }
+                };
+                if bound.is_none() {
+                    sc.free.insert(v.clone(), d);
+                }
+                let t = Term::Var(v.clone());
+                if let Some(exp) = expected {
+                    match self.relation(d, exp) {
+                        Relation::Within => {}
+                        Relation::Overlap => sc.conditions.push(Formula::InSort(t.clone(), exp)),
+                        Relation::Disjoint => {
+                            self.diags.error(
+                                span,
+                                format!("variable `{v}` of sort `{}` can never be a value of sort `{}`", self.domain_name(d), self.domain_name(exp)),
+                            );
+                            return None;
+                        }
+                    }
+                }
+                return Some(t);
+            }
+            ExprKind::Ident(n) if n == "maxstep" => {
+                if !sc.allow_stamps {
+                    self.diags.error(span, "`maxstep` is only meaningful in queries");
+                    return None;
+                }
+                Term::Maxstep
+            }
+            ExprKind::Ident(n) if n == "maxAdditive" && self.desc.max_additive.is_some() => {
+                Term::Int(self.desc.max_additive.unwrap())
+            }
+            ExprKind::Ident(_) | ExprKind::App(..) => {
+                let (name, args) = e.as_app().unwrap();
+                if name == "abs" && args.len() == 1 {
+                    return Some(Term::Abs(Box::new(self.term(&args[0], None, sc)?)));
+                }
+                if let Some(&id) = self.const_ids.get(&(name.to_string(), args.len())) {
+                    let c = self.const_args(id, args, sc)?;
+                    if let Some(exp) = expected {
+                        let d = self.desc.constants[id].domain;
+                        if self.relation(d, exp) == Relation::Disjoint {
+                            self.diags.error(span, format!("the values of `{name}` are never in sort `{}`", self.domain_name(exp)));
+                            return None;
+                        }
+                    }
+                    return Some(Term::Const(Box::new(c)));
+                }
+                if args.is_empty() && (self.objects.contains(name) || matches!(name, "none" | "true" | "false")) {
+                    Term::Obj(name.to_string(), vec![])
+                } else if let Some(doms) = self.constructors.get(&(name.to_string(), args.len())).cloned() {
+                    let args = args.iter().zip(doms).map(|(a, d)| self.term(a, Some(d), sc)).collect::<Option<Vec<_>>>()?;
+                    Term::Obj(name.to_string(), args)
+                } else {
+                    self.undeclared(span, name, args.len(), false);
+                    return None;
+                }
+            }
+            ExprKind::Neg(a) => match self.term(a, None, sc)? {
+                Term::Int(n) => Term::Int(-n),
+                t => Term::Neg(Box::new(t)),
+            },
+            ExprKind::Bin(op, a, b) if op.is_arithmetic() => {
+                Term::Arith(*op, Box::new(self.term(a, None, sc)?), Box::new(self.term(b, None, sc)?))
+            }
+            ExprKind::Bin(BinOp::Stamp, time, inner) if sc.allow_stamps => {
+                let time = self.term(time, None, sc)?;
+                Term::At(Box::new(time), Box::new(self.term(inner, expected, sc)?))
+            }
+            ExprKind::Param(k) => {
+                self.diags.error(span, format!("`#{k}` outside a macro body"));
+                return None;
+            }
+            _ => {
+                self.diags.error(span, "expected a term (an object, variable, constant or arithmetic), found a formula");
+                return None;
+            }
+        };
+        if let (Some(exp), Some(v)) = (expected, ground_value(&t)) {
+            if !(self.member_sets[exp.sort].contains(&v) || exp.none && v == Value::Id("none".into()))
+                && self.desc.sorts[exp.sort].horizon.is_none()
+            {
+                self.diags.error(span, format!("`{v}` is not in sort `{}`", self.domain_name(exp)));
+                return None;
+            }
+        }
+        Some(t)
+    }
+
+    fn domain_name(&self, d: Domain) -> String {
+        let n = &self.desc.sorts[d.sort].name;
+        if d.none { format!("{n}+none") } else { n.clone() }
+    }
+
+    fn relation(&self, inner: Domain, outer: Domain) -> Relation {
+        if inner.sort == outer.sort && (!inner.none || outer.none) {
+            return Relation::Within;
+        }
+        let (si, so) = (&self.desc.sorts[inner.sort], &self.desc.sorts[outer.sort]);
+        if si.horizon.is_some() || so.horizon.is_some() {
+            return Relation::Overlap;
+        }
+        let set = &self.member_sets[outer.sort];
+        let none_ok = !inner.none || outer.none;
+        let inside = si.members.iter().filter(|m| set.contains(*m)).count();
+        if inside == si.members.len() && none_ok {
+            Relation::Within
+        } else if inside > 0 || (inner.none && outer.none) {
+            Relation::Overlap
+        } else {
+            Relation::Disjoint
+        }
+    }
+}
+
+#[derive(PartialEq, Eq)]
+enum Relation {
+    Within,
+    Overlap,
+    Disjoint,
+}
+
+fn and(a: Formula, b: Formula) -> Formula {
+    match (a, b) {
+        (Formula::True, x) | (x, Formula::True) => x,
+        (Formula::And(mut xs), Formula::And(ys)) => {
+            xs.extend(ys);
+            Formula::And(xs)
+        }
+        (Formula::And(mut xs), y) => {
+            xs.push(y);
+            Formula::And(xs)
+        }
+        (x, y) => Formula::And(vec![x, y]),
+    }
+}
+
+fn contains_stamp(e: &Expr) -> bool {
+    let mut found = false;
+    e.walk(&mut |x| found |= matches!(x.kind, ExprKind::Bin(BinOp::Stamp, ..)));
+    found
+}
+
+/// The ground value of a term without variables or constants.
+pub fn ground_value(t: &Term) -> Option<Value> {
+    match t {
+        Term::Int(n) => Some(Value::Int(*n)),
+        Term::Obj(n, args) if args.is_empty() => Some(Value::Id(n.clone())),
+        Term::Obj(n, args) => Some(Value::App(n.clone(), args.iter().map(ground_value).collect::<Option<_>>()?)),
+        _ => None,
+    }
+}
+
+/// Calls `f` with the constant of every atom in the formula, including nested value constants.
+pub fn visit_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
+    fn term(t: &Term, g: &mut impl FnMut(ConstId)) {
+        match t {
+            Term::Const(c) => {
+                g(c.id);
+                c.args.iter().for_each(|a| term(a, g));
+            }
+            Term::Obj(_, args) => args.iter().for_each(|a| term(a, g)),
+            Term::Arith(_, a, b) => {
+                term(a, g);
+                term(b, g);
+            }
+            Term::Neg(a) | Term::Abs(a) => term(a, g),
+            Term::At(a, b) => {
+                term(a, g);
+                term(b, g);
+            }
+            _ => {}
+        }
+    }
+    match f {
+        Formula::VarAtom { proxy, value, .. } => {
+            g(*proxy);
+            term(value, g);
+        }
+        Formula::Atom(c, v) => {
+            g(c.id);
+            c.args.iter().for_each(|a| term(a, g));
+            term(v, g);
+        }
+        Formula::Cmp(_, a, b) => {
+            term(a, g);
+            term(b, g);
+        }
+        Formula::Pred { args, .. } => args.iter().for_each(|a| term(a, g)),
+        Formula::InSort(t, _) => term(t, g),
+        Formula::Not(x) | Formula::At(_, x) => visit_atoms(x, g),
+        Formula::Quant { body, .. } => visit_atoms(body, g),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| visit_atoms(x, g)),
+        Formula::True | Formula::False => {}
+    }
+}
+
+/// Statements of an ASP text, each with its terminating period.
+fn split_asp_statements(text: &str) -> Vec<&str> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let (mut start, mut i, mut in_str, mut in_comment) = (0, 0, false, false);
+    while i < b.len() {
+        let c = b[i];
+        if in_comment {
+            if c == b'\n' {
+                in_comment = false;
+            }
+        } else if in_str {
+            if c == b'"' && b[i - 1] != b'\\' {
+                in_str = false;
+            }
+        } else if c == b'%' {
+            in_comment = true;
+        } else if c == b'"' {
+            in_str = true;
+        } else if c == b'.' && b.get(i + 1) != Some(&b'.') && (i == 0 || b[i - 1] != b'.') {
+            out.push(&text[start..=i]);
+            start = i + 1;
+        }
+        i += 1;
+    }
+    if start < text.len() {
+        out.push(&text[start..]);
+    }
+    out
+}
+
+/// The predicates an ASP text defines (the heads of its rules), as `(name, arity)`.
+pub fn defined_predicates(text: &str) -> Vec<(String, usize)> {
+    let mut out = Vec::new();
+    for stmt in split_asp_statements(text) {
+        let s = strip_asp_comments(stmt);
+        let s = s.trim();
+        if s.starts_with(":-") || s.starts_with('#') || s.is_empty() {
+            continue;
+        }
+        let head = s.split(":-").next().unwrap_or("").trim_end_matches('.');
+        for part in head.split(';').flat_map(|p| p.split('|')) {
+            let p = part.trim().trim_start_matches('{').trim();
+            let name: String = p.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+            if name.is_empty() || !name.starts_with(|c: char| c.is_ascii_lowercase()) {
+                continue;
+            }
+            let rest = &p[name.len()..];
+            let arity = if rest.starts_with('(') { count_args(rest) } else { 0 };
+            out.push((name, arity));
+        }
+    }
+    out
+}
+
+fn strip_asp_comments(s: &str) -> String {
+    s.lines().map(|l| l.split('%').next().unwrap_or("")).collect::<Vec<_>>().join("\n")
+}
+
+fn count_args(s: &str) -> usize {
+    let (mut depth, mut n) = (0, 1);
+    for c in s.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' => {
+                depth -= 1;
+                if depth == 0 {
+                    break;
+                }
+            }
+            ',' if depth == 1 => n += 1,
+            _ => {}
+        }
+    }
+    n
+}
+
+fn kind_name_matches(name: &str, kind: ConstKind) -> bool {
+    use ConstKind::*;
+    match name {
+        "simpleFluent" => kind == SimpleFluent,
+        "inertialFluent" => kind == InertialFluent,
+        "sdFluent" => kind == SdFluent,
+        "rigid" => kind == Rigid,
+        "action" => kind == Action,
+        "exogenousAction" => kind == ExogenousAction,
+        "abAction" => kind == AbAction,
+        "additiveFluent" => kind == AdditiveFluent,
+        "additiveAction" => kind == AdditiveAction,
+        "attribute" => matches!(kind, Attribute { .. }),
+        _ => false,
+    }
+}

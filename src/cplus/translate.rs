@@ -1,0 +1,1045 @@
+//! The standard translation of definite C+ into an incremental ASP program.
+//!
+//! Atoms: `h(c,v,t)` fluent `c` has value `v` at state `t`; `o(a,v,t)` action `a` has value `v`
+//! in the transition from `t` to `t+1`; `r(c,v)` for rigid constants; `sort(s,x)` for sorts.
+//! Parts follow clingo's incremental convention: `base` (state 0), `step(t)` (the transition
+//! `t-1 → t` and state `t`) and `check(t)` (the query at horizon `t`, under `#external
+//! query(t)`), so the output also runs with `clingo` and `#include <incmode>`.
+//!
+//! A law `caused F if G after H` becomes `F(t) :- not not G(t), H(t-1)`: the double negation
+//! keeps G a condition rather than a derivation. Disjunction, implication and quantifiers are
+//! compiled through auxiliary atoms that are defined completely (true exactly when the
+//! sub-formula holds), so they never multiply models.
+
+use super::desc::*;
+use super::syntax::BinOp;
+use crate::diag::{Diagnostics, SourceMap};
+use std::collections::{BTreeSet, HashMap};
+use std::fmt::Write;
+
+/// The translated program, one text per part.
+#[derive(Clone, Debug, Default)]
+pub struct Program {
+    pub base: String,
+    pub step: String,
+    pub check: String,
+}
+
+impl Program {
+    /// The whole program as one clingo text with `#program` directives.
+    pub fn text(&self) -> String {
+        format!("#program base.\n{}\n#program step(t).\n{}\n#program check(t).\n{}", self.base, self.step, self.check)
+    }
+}
+
+/// Which translation to produce (issue: compare what an encoding costs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Encoding {
+    /// `not not` bodies and cardinality constraints for exactly-one values.
+    #[default]
+    Standard,
+    /// Defaults and exogeneity as choice rules with explicit "at most one / at least one"
+    /// integrity constraints instead of `#count` aggregates.
+    PairwiseUniqueness,
+}
+
+pub fn translate(
+    desc: &Description,
+    query: Option<&Query>,
+    sources: &SourceMap,
+    encoding: Encoding,
+    diags: &mut Diagnostics,
+) -> Program {
+    let mut t = Translator { desc, sources, encoding, diags, aux: 0, used_domains: BTreeSet::new(), var_doms: HashMap::new() };
+    t.run(query)
+}
+
+struct Translator<'a> {
+    desc: &'a Description,
+    sources: &'a SourceMap,
+    encoding: Encoding,
+    diags: &'a mut Diagnostics,
+    aux: usize,
+    used_domains: BTreeSet<(usize, bool)>,
+    /// Domains of the variables of the law (or query item) being compiled, including the
+    /// fresh ones made for quantifiers and constants used as values.
+    var_doms: HashMap<String, Domain>,
+}
+
+/// Where a rule is emitted and which time its state and action atoms carry.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Part {
+    Base,
+    Step,
+    Check,
+}
+
+/// Time terms of one formula: the state its fluents are read at, and the transition of its
+/// actions (which starts at the same state).
+#[derive(Clone, Debug)]
+struct Times {
+    state: String,
+    /// The horizon as written in this part (`t`, or `0` in base).
+    horizon: String,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Positive atoms as `not not A`: the `if` part of a law.
+    Condition,
+    /// Atoms as they are: `after` parts, constraints, auxiliary definitions.
+    Plain,
+}
+
+/// A constant used as a value, replaced by a fresh variable.
+#[derive(Clone)]
+struct Deref {
+    var: String,
+    c: ConstTerm,
+    dom: String,
+    /// The time stamp of `(k: c)`, when the constant is read at another time.
+    time: Option<Term>,
+}
+
+/// Rules collected for one part while compiling one law.
+struct Out {
+    rules: Vec<String>,
+    part: Part,
+}
+
+impl Translator<'_> {
+    fn run(&mut self, query: Option<&Query>) -> Program {
+        let mut base = String::new();
+        let mut step = String::new();
+        let mut check = String::new();
+
+        self.constant_rules(&mut base, &mut step);
+        if let Some(strong) = self.desc.noconcurrency {
+            self.noconcurrency(strong, &mut step);
+        }
+        for law in &self.desc.laws {
+            self.law(law, &mut base, &mut step);
+        }
+        for block in &self.desc.asp {
+            let _ = writeln!(base, "% ASP block from {}\n{}", self.sources.locate(block.span), block.text.trim());
+        }
+        let _ = writeln!(check, "#external query(t).");
+        if let Some(q) = query {
+            self.query(q, &mut base, &mut check);
+        }
+        // Sort facts last: only the domains the rules use need their `none` variants.
+        let mut sorts = String::from("% sorts\n");
+        self.sort_facts(&mut sorts);
+        let _ = writeln!(sorts, "#show h/3. #show o/3. #show r/2.");
+        base.insert_str(0, &sorts);
+        step.insert_str(0, "sort(step,t). sort(astep,t-1).\n");
+        Program { base, step, check }
+    }
+
+    fn sort_facts(&mut self, out: &mut String) {
+        let _ = writeln!(out, "sort(step,0).");
+        for (i, s) in self.desc.sorts.iter().enumerate() {
+            if s.horizon.is_some() || s.members.is_empty() {
+                continue;
+            }
+            let name = self.sort_name(i);
+            let ints: Option<Vec<i64>> = s.members.iter().map(|m| if let crate::oracle::Value::Int(n) = m { Some(*n) } else { None }).collect();
+            match ints {
+                Some(v) if v.windows(2).all(|w| w[1] == w[0] + 1) => {
+                    let _ = writeln!(out, "sort({name},{}..{}).", v[0], v[v.len() - 1]);
+                }
+                _ => {
+                    let items: Vec<String> = s.members.iter().map(|m| m.to_string()).collect();
+                    let _ = writeln!(out, "sort({name},({})).", items.join(";"));
+                }
+            }
+        }
+        for &(sort, _) in &self.used_domains {
+            let name = self.sort_name(sort);
+            let _ = writeln!(out, "sort(with_none({name}),X) :- sort({name},X). sort(with_none({name}),none).");
+        }
+    }
+
+    fn sort_name(&self, s: SortId) -> String {
+        let name = &self.desc.sorts[s].name;
+        if let Some((a, b)) = name.split_once("..") {
+            format!("range({a},{b})")
+        } else {
+            name.clone()
+        }
+    }
+
+    fn domain(&mut self, d: Domain) -> String {
+        if d.none {
+            self.used_domains.insert((d.sort, true));
+            format!("with_none({})", self.sort_name(d.sort))
+        } else {
+            self.sort_name(d.sort)
+        }
+    }
+
+    // ------------------------------------------------------------------ constants
+
+    /// Existence and uniqueness of values, and the free choices each kind of constant has.
+    fn constant_rules(&mut self, base: &mut String, step: &mut String) {
+        for (id, c) in self.desc.constants.iter().enumerate() {
+            let vars: Vec<String> = (1..=c.args.len()).map(|i| format!("X{i}")).collect();
+            let term = if vars.is_empty() { c.name.clone() } else { format!("{}({})", c.name, vars.join(",")) };
+            let bind: Vec<String> = c.args.iter().zip(&vars).map(|(d, v)| format!("sort({},{v})", self.domain(*d))).collect();
+            let bind = bind.join(", ");
+            let guard = if bind.is_empty() { String::new() } else { format!(" :- {bind}") };
+            let comma = if bind.is_empty() { String::new() } else { format!("{bind}, ") };
+            let dom = self.domain(c.domain);
+            let _ = writeln!(if c.is_action() { &mut *step } else { &mut *base }, "% {} {}", kind_name(c.kind), describe(c, self));
+            match c.kind {
+                ConstKind::Rigid => {
+                    let _ = writeln!(base, "{}", self.unique(&format!("r({term},V)"), &dom, &comma));
+                }
+                ConstKind::SimpleFluent | ConstKind::InertialFluent | ConstKind::AdditiveFluent => {
+                    let _ = writeln!(base, "1 {{ h({term},V,0) : sort({dom},V) }} 1{guard}.");
+                    if c.kind == ConstKind::InertialFluent {
+                        let _ = writeln!(step, "{{ h({term},V,t) }} :- {comma}h({term},V,t-1).");
+                    }
+                    if c.kind == ConstKind::AdditiveFluent {
+                        let _ = writeln!(
+                            step,
+                            "h({term},V+S,t) :- {comma}h({term},V,t-1), S = #sum {{ N,Id : contrib({term},N,Id,t-1) }}, sort({dom},V+S)."
+                        );
+                    }
+                    let _ = writeln!(step, "{}", self.unique(&format!("h({term},V,t)"), &dom, &comma));
+                }
+                ConstKind::SdFluent | ConstKind::AbFluent => {
+                    for (part, time) in [(&mut *base, "0"), (&mut *step, "t")] {
+                        if c.kind == ConstKind::AbFluent {
+                            let _ = writeln!(part, "{{ h({term},false,{time}) }}{guard}.");
+                        }
+                        let _ = writeln!(part, "{}", self.unique(&format!("h({term},V,{time})"), &dom, &comma));
+                    }
+                }
+                ConstKind::ExogenousAction => {
+                    let _ = writeln!(step, "1 {{ o({term},V,t-1) : sort({dom},V) }} 1{guard}.");
+                }
+                ConstKind::Action => {
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                }
+                ConstKind::AbAction => {
+                    let _ = writeln!(step, "{{ o({term},false,t-1) }}{guard}.");
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                }
+                ConstKind::Attribute { of } => {
+                    let a = &self.desc.constants[of];
+                    let a_term = if a.args.is_empty() { a.name.clone() } else { format!("{}({})", a.name, vars[..a.args.len()].join(",")) };
+                    let _ = writeln!(step, "1 {{ o({term},V,t-1) : sort({dom},V) }} 1{guard}.");
+                    let _ = writeln!(step, ":- {comma}o({term},none,t-1), o({a_term},true,t-1).");
+                    let _ = writeln!(step, ":- {comma}o({term},V,t-1), V != none, o({a_term},false,t-1).");
+                }
+                ConstKind::AdditiveAction => {
+                    let _ = writeln!(
+                        step,
+                        "o({term},S,t-1) :- {comma}S = #sum {{ N,Id : contrib({term},N,Id,t-1) }}, sort({dom},S)."
+                    );
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                }
+            }
+            let _ = id;
+        }
+    }
+
+    /// "Exactly one value": integrity constraints over the atoms of one constant instance.
+    /// `atom` has `V` in its value position.
+    fn unique(&self, atom: &str, dom: &str, comma: &str) -> String {
+        match self.encoding {
+            Encoding::Standard => format!(":- {comma}#count {{ V : {atom}, sort({dom},V) }} != 1."),
+            Encoding::PairwiseUniqueness => {
+                let with = |v: &str| atom.replace(",V,", &format!(",{v},")).replace(",V)", &format!(",{v})"));
+                format!(
+                    ":- {comma}{}, {}, V1 < V2.\n:- {comma}#count {{ V : {atom}, sort({dom},V) }} = 0.",
+                    with("V1"),
+                    with("V2")
+                )
+            }
+        }
+    }
+
+    fn noconcurrency(&mut self, strong: bool, step: &mut String) {
+        let mut elems = Vec::new();
+        for c in &self.desc.constants {
+            let counted = match c.kind {
+                ConstKind::ExogenousAction | ConstKind::Action => c.boolean || strong,
+                _ => false,
+            };
+            if !counted {
+                continue;
+            }
+            let vars: Vec<String> = (1..=c.args.len()).map(|i| format!("X{i}")).collect();
+            let term = if vars.is_empty() { c.name.clone() } else { format!("{}({})", c.name, vars.join(",")) };
+            let mut cond: Vec<String> = c.args.iter().zip(&vars).map(|(d, v)| format!("sort({},{v})", self.domain(*d))).collect();
+            let value = if c.boolean {
+                "true".to_string()
+            } else {
+                cond.push("V != none".into());
+                cond.push("V != false".into());
+                "V".to_string()
+            };
+            let cond = if cond.is_empty() { String::new() } else { format!(" : {}", cond.join(", ")) };
+            elems.push(format!("{term},{value} : o({term},{value},t-1){}", cond.replacen(" : ", ", ", 1)));
+        }
+        if !elems.is_empty() {
+            let _ = writeln!(step, "% noconcurrency\n:- #count {{ {} }} > 1.", elems.join("; "));
+        }
+    }
+
+    // ------------------------------------------------------------------ laws
+
+    fn law(&mut self, law: &CheckedLaw, base: &mut String, step: &mut String) {
+        self.var_doms = law.vars.iter().cloned().collect();
+        let header = format!("% {}: {}", self.sources.locate(law.span), one_line(self.sources.text(law.span)));
+        match &law.body {
+            LawBody::Increment { action, target, amount, cond } => {
+                let target_is_action = self.desc.constants[target.id].is_action();
+                let _ = target_is_action;
+                let times = Times { state: "t-1".into(), horizon: "t".into() };
+                let mut out = Out { rules: Vec::new(), part: Part::Step };
+                let mut body = self.bindings(&law.vars);
+                let mut derefs = Vec::new();
+                let target_term = self.const_term(target, &mut derefs);
+                let amount_term = self.term(amount, &mut derefs);
+                for d in derefs {
+                    body.push(format!("sort({},{})", d.dom, d.var));
+                    body.push(self.atom(&d.c, &d.var, &times));
+                }
+                self.compile(action, true, Mode::Plain, &times, &mut body, &mut out);
+                self.compile(cond, true, Mode::Plain, &times, &mut body, &mut out);
+                self.conditions(&law.condition, &times, &mut body, &mut out);
+                let vars: Vec<&str> = law.vars.iter().map(|(v, _)| v.as_str()).collect();
+                let id = self.aux_id();
+                let id_term = if vars.is_empty() { format!("law{id}") } else { format!("law{id}({})", vars.join(",")) };
+                let rule = format!("contrib({target_term},{amount_term},{id_term},t-1) :- {}.", body.join(", "));
+                let _ = writeln!(step, "{header}");
+                for r in out.rules {
+                    let _ = writeln!(step, "{r}");
+                }
+                let _ = writeln!(step, "{rule}");
+            }
+            LawBody::Causal { head, cond, prior } => {
+                let placement = self.placement(law, head, cond, prior.as_ref());
+                let Some(placement) = placement else { return };
+                let instances: Vec<(Part, Times)> = match placement {
+                    Placement::Rigid => vec![(Part::Base, Times { state: "0".into(), horizon: "0".into() })],
+                    Placement::Static => vec![
+                        (Part::Base, Times { state: "0".into(), horizon: "0".into() }),
+                        (Part::Step, Times { state: "t".into(), horizon: "t".into() }),
+                    ],
+                    Placement::Dynamic => vec![(Part::Step, Times { state: "t".into(), horizon: "t".into() })],
+                    Placement::Action => vec![(Part::Step, Times { state: "t-1".into(), horizon: "t".into() })],
+                };
+                for (part, times) in instances {
+                    let text = self.causal(law, head, cond, prior.as_ref(), &times, part);
+                    let target = if part == Part::Base { &mut *base } else { &mut *step };
+                    let _ = writeln!(target, "{header}");
+                    target.push_str(&text);
+                }
+            }
+        }
+    }
+
+    fn placement(&mut self, law: &CheckedLaw, head: &Head, cond: &Formula, prior: Option<&Formula>) -> Option<Placement> {
+        let head_const = match head {
+            Head::Atom(c, _) | Head::Default(c, _) => Some(&self.desc.constants[c.id]),
+            Head::False => None,
+        };
+        let mut cond_action = false;
+        let mut cond_fluent = false;
+        super::check::visit_atoms(cond, &mut |c| {
+            let k = &self.desc.constants[c];
+            cond_action |= k.is_action();
+            cond_fluent |= k.is_fluent();
+        });
+        let head_action = head_const.is_some_and(|c| c.is_action());
+        if prior.is_some() {
+            if head_action {
+                self.diags.error(law.span, "an action cannot be caused `after` a previous state; drop `after` or make the head a fluent");
+                return None;
+            }
+            if cond_action {
+                self.diags.error(law.span, "the `if` part of a law with `after` cannot mention actions; move them into `after`");
+                return None;
+            }
+            if head_const.is_some_and(|c| c.is_rigid()) {
+                self.diags.error(law.span, "a rigid constant cannot be caused by a dynamic law");
+                return None;
+            }
+            return Some(Placement::Dynamic);
+        }
+        if head_action || cond_action {
+            return Some(Placement::Action);
+        }
+        let head_rigid = head_const.is_none_or(|c| c.is_rigid());
+        if head_rigid && !cond_fluent {
+            return Some(Placement::Rigid);
+        }
+        if head_const.is_some_and(|c| c.is_rigid()) {
+            self.diags.error(law.span, "a law that causes a rigid constant may only depend on rigid constants");
+            return None;
+        }
+        Some(Placement::Static)
+    }
+
+    fn causal(&mut self, law: &CheckedLaw, head: &Head, cond: &Formula, prior: Option<&Formula>, times: &Times, part: Part) -> String {
+        let mut out = Out { rules: Vec::new(), part };
+        let mut body = self.bindings(&law.vars);
+        let prev = Times { state: "t-1".into(), horizon: times.horizon.clone() };
+        if let Some(p) = prior {
+            self.compile(p, true, Mode::Plain, &prev, &mut body, &mut out);
+        }
+        let constraint = matches!(head, Head::False);
+        let mode = if constraint { Mode::Plain } else { Mode::Condition };
+        let head_text = match head {
+            Head::False => String::new(),
+            Head::Atom(c, v) | Head::Default(c, v) => {
+                let mut derefs = Vec::new();
+                let ct = self.const_term(c, &mut derefs);
+                let vt = self.term(v, &mut derefs);
+                for d in derefs {
+                    body.push(format!("sort({},{})", d.dom, d.var));
+                    let a = self.atom(&d.c, &d.var, times);
+                    body.push(if mode == Mode::Condition { format!("not not {a}") } else { a });
+                }
+                let constant = &self.desc.constants[c.id];
+                if !matches!(v, Term::Var(_)) && super::check::ground_value(v).is_none() {
+                    let dom = self.domain(constant.domain);
+                    body.push(format!("sort({dom},{vt})"));
+                }
+                let a = self.atom_text(constant, &ct, &vt, times);
+                if matches!(head, Head::Default(..)) { format!("{{ {a} }}") } else { a }
+            }
+        };
+        self.compile(cond, true, mode, times, &mut body, &mut out);
+        self.conditions(&law.condition, times, &mut body, &mut out);
+        let mut text = String::new();
+        for r in out.rules {
+            let _ = writeln!(text, "{r}");
+        }
+        let body = if body.is_empty() { String::new() } else { format!(" :- {}", body.join(", ")) };
+        let _ = writeln!(text, "{head_text}{}.", if head_text.is_empty() && body.is_empty() { ":- #true" } else { &body });
+        text
+    }
+
+    fn conditions(&mut self, conds: &[Formula], times: &Times, body: &mut Vec<String>, out: &mut Out) {
+        let (oracle, plain): (Vec<&Formula>, Vec<&Formula>) = conds.iter().partition(|f| is_oracle_call(f));
+        for f in plain.into_iter().chain(oracle) {
+            self.compile(f, true, Mode::Plain, times, body, out);
+        }
+    }
+
+    fn bindings(&mut self, vars: &[(String, Domain)]) -> Vec<String> {
+        vars.iter().map(|(v, d)| format!("sort({},{v})", self.domain(*d))).collect()
+    }
+
+    fn aux_id(&mut self) -> usize {
+        self.aux += 1;
+        self.aux
+    }
+
+    // ------------------------------------------------------------------ queries
+
+    fn query(&mut self, q: &Query, base: &mut String, check: &mut String) {
+        let _ = writeln!(check, "% query {} at {}", q.label, self.sources.locate(q.span));
+        for item in &q.items {
+            for conjunct in conjuncts(&item.formula) {
+                let fixed_zero = only_at_zero_fluents(conjunct, self.desc);
+                let (part, times) = if fixed_zero {
+                    (Part::Base, Times { state: "0".into(), horizon: "0".into() })
+                } else {
+                    (Part::Check, Times { state: "t".into(), horizon: "t".into() })
+                };
+                let mut out = Out { rules: Vec::new(), part };
+                let mut body = if part == Part::Check { vec!["query(t)".to_string()] } else { Vec::new() };
+                self.var_doms = item.vars.iter().cloned().collect();
+                let used = free_vars(conjunct);
+                let vars: Vec<(String, Domain)> = item.vars.iter().filter(|(v, _)| used.contains(v)).cloned().collect();
+                body.extend(self.bindings(&vars));
+                self.compile(conjunct, false, Mode::Plain, &times, &mut body, &mut out);
+                let target = if part == Part::Base { &mut *base } else { &mut *check };
+                if part == Part::Base {
+                    let _ = writeln!(target, "% query {} at {}", q.label, self.sources.locate(item.span));
+                }
+                for r in out.rules {
+                    let _ = writeln!(target, "{r}");
+                }
+                let _ = writeln!(target, ":- {}.", body.join(", "));
+                if part == Part::Check {
+                    let (fl, ac) = max_fixed_stamps(conjunct, self.desc);
+                    if let Some(k) = fl.filter(|k| *k > 0) {
+                        let _ = writeln!(check, ":- query(t), t < {k}.");
+                    }
+                    if let Some(k) = ac {
+                        let _ = writeln!(check, ":- query(t), t < {}.", k + 1);
+                    }
+                }
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ formulas
+
+    /// Append to `body` literals that hold exactly when `f` (or its negation, when `positive`
+    /// is false) holds; sub-formulas that are not conjunctions of literals get auxiliary atoms.
+    fn compile(&mut self, f: &Formula, positive: bool, mode: Mode, times: &Times, body: &mut Vec<String>, out: &mut Out) {
+        match f {
+            Formula::True => {
+                if !positive {
+                    body.push("#false".into())
+                }
+            }
+            Formula::False => {
+                if positive {
+                    body.push("#false".into())
+                }
+            }
+            Formula::Not(x) => self.compile(x, !positive, mode, times, body, out),
+            Formula::At(t, x) => {
+                let mut d = Vec::new();
+                let state = self.term_at(t, &mut d, times);
+                let inner = Times { state, horizon: times.horizon.clone() };
+                self.compile(x, positive, mode, &inner, body, out);
+            }
+            Formula::And(xs) if positive => xs.iter().for_each(|x| self.compile(x, true, mode, times, body, out)),
+            Formula::Or(xs) if !positive => xs.iter().for_each(|x| self.compile(x, false, mode, times, body, out)),
+            Formula::And(_) | Formula::Or(_) => {
+                // A disjunction (of the parts, or of their negations): one rule per disjunct.
+                let (xs, neg) = match f {
+                    Formula::And(xs) => (xs, true),
+                    Formula::Or(xs) => (xs, false),
+                    _ => unreachable!(),
+                };
+                let a = self.aux_atom(f, times, out.part);
+                for x in xs {
+                    let mut b = self.bindings_for(f);
+                    self.compile(x, !neg, Mode::Plain, times, &mut b, out);
+                    out.rules.push(format!("{a} :- {}.", b.join(", ")));
+                }
+                body.push(wrap(&a, mode));
+            }
+            Formula::Quant { forall, vars, body: inner } => {
+                let renamed = self.rename(vars, inner);
+                let (vars, inner) = (&renamed.0, &renamed.1);
+                if *forall != positive {
+                    // ∃ (positively) or ¬∀ = ∃¬: the variables become local to the rule body.
+                    body.extend(self.bindings(vars));
+                    self.compile(inner, positive, mode, times, body, out);
+                } else {
+                    // ∀ = ¬∃¬, or ¬∃: an auxiliary atom for the existential, negated.
+                    let ex = Formula::Quant { forall: false, vars: vars.clone(), body: Box::new(inner.clone()) };
+                    let a = self.aux_atom(&ex, times, out.part);
+                    let mut b = self.bindings_for(&ex);
+                    b.extend(self.bindings(vars));
+                    self.compile(inner, !*forall, Mode::Plain, times, &mut b, out);
+                    out.rules.push(format!("{a} :- {}.", b.join(", ")));
+                    body.push(format!("not {a}"));
+                }
+            }
+            Formula::Atom(c, v) => {
+                let mut derefs = Vec::new();
+                let ct = self.const_term(c, &mut derefs);
+                let vt = self.term(v, &mut derefs);
+                let constant = &self.desc.constants[c.id];
+                if !derefs.is_empty() {
+                    let ex = self.deref_formula(derefs, |vars| Formula::Atom(ConstTerm { id: c.id, args: vars.0 }, vars.1), &c.args, v);
+                    return self.compile(&ex, positive, mode, times, body, out);
+                }
+                if positive {
+                    body.push(wrap(&self.atom_text(constant, &ct, &vt, times), mode));
+                } else if constant.boolean && (vt == "true" || vt == "false") {
+                    let flipped = if vt == "true" { "false" } else { "true" };
+                    body.push(wrap(&self.atom_text(constant, &ct, flipped, times), mode));
+                } else {
+                    body.push(format!("not {}", self.atom_text(constant, &ct, &vt, times)));
+                }
+            }
+            Formula::VarAtom { var, proxy, value, .. } => {
+                let constant = &self.desc.constants[*proxy];
+                let mut d = Vec::new();
+                let vt = self.term_at(value, &mut d, times);
+                if positive {
+                    body.push(wrap(&self.atom_text(constant, var, &vt, times), mode));
+                } else if vt == "true" || vt == "false" {
+                    let flipped = if vt == "true" { "false" } else { "true" };
+                    body.push(wrap(&self.atom_text(constant, var, flipped, times), mode));
+                } else {
+                    body.push(format!("not {}", self.atom_text(constant, var, &vt, times)));
+                }
+            }
+            Formula::Cmp(op, a, b) => {
+                let mut derefs = Vec::new();
+                let at = self.term_at(a, &mut derefs, times);
+                let bt = self.term_at(b, &mut derefs, times);
+                if !derefs.is_empty() {
+                    let ex = self.deref_cmp(derefs, *op, a, b);
+                    return self.compile(&ex, positive, mode, times, body, out);
+                }
+                let op = if positive { *op } else { op.negate() };
+                body.push(format!("{at} {} {bt}", cmp_text(op)));
+            }
+            Formula::Pred { name, args, oracle } => {
+                let mut d = Vec::new();
+                let args: Vec<String> = args.iter().map(|a| self.term_at(a, &mut d, times)).collect();
+                let call = format!("{name}({})", args.join(","));
+                body.push(match (oracle, positive) {
+                    (true, p) => format!("@{call} = {}", if p { 1 } else { 0 }),
+                    (false, true) => call,
+                    (false, false) => format!("not {call}"),
+                });
+            }
+            Formula::InSort(t, d) => {
+                let mut ds = Vec::new();
+                let tt = self.term_at(t, &mut ds, times);
+                let dom = self.domain(*d);
+                body.push(if positive { format!("sort({dom},{tt})") } else { format!("not sort({dom},{tt})") });
+            }
+        }
+    }
+
+    /// `P(c)` for a constant `c` used as a value is `∃V (c=V ∧ P(V))`: exact under the
+    /// exactly-one-value rule.
+    fn deref_formula(
+        &mut self,
+        derefs: Vec<Deref>,
+        rebuild: impl FnOnce((Vec<Term>, Term)) -> Formula,
+        args: &[Term],
+        value: &Term,
+    ) -> Formula {
+        let mut map = HashMap::new();
+        let mut vars = Vec::new();
+        let mut atoms = Vec::new();
+        for d in &derefs {
+            map.insert(d.c.clone(), d.var.clone());
+            vars.push((d.var.clone(), self.desc.constants[d.c.id].domain));
+            let args = d.c.args.iter().map(|a| replace_consts(a, &map)).collect();
+            let atom = Formula::Atom(ConstTerm { id: d.c.id, args }, Term::Var(d.var.clone()));
+            atoms.push(match &d.time {
+                Some(t) => Formula::At(t.clone(), Box::new(atom)),
+                None => atom,
+            });
+        }
+        let args: Vec<Term> = args.iter().map(|a| replace_consts(a, &map)).collect();
+        let value = replace_consts(value, &map);
+        atoms.push(rebuild((args, value)));
+        Formula::Quant { forall: false, vars, body: Box::new(Formula::And(atoms)) }
+    }
+
+    fn deref_cmp(&mut self, derefs: Vec<Deref>, op: Cmp, a: &Term, b: &Term) -> Formula {
+        let (a, b) = (a.clone(), b.clone());
+        self.deref_formula(derefs, move |(args, _)| Formula::Cmp(op, args[0].clone(), args[1].clone()), &[a, b], &Term::Int(0))
+    }
+
+    fn rename(&mut self, vars: &[(String, Domain)], body: &Formula) -> (Vec<(String, Domain)>, Formula) {
+        let mut map = HashMap::new();
+        let mut out = Vec::new();
+        for (v, d) in vars {
+            let n = format!("Q'{}", self.aux_id());
+            map.insert(v.clone(), n.clone());
+            self.var_doms.insert(n.clone(), *d);
+            out.push((n, *d));
+        }
+        (out, rename_formula(body, &map))
+    }
+
+    fn aux_atom(&mut self, f: &Formula, times: &Times, part: Part) -> String {
+        let id = self.aux_id();
+        let mut args: Vec<String> = free_vars(f).into_iter().collect();
+        if part != Part::Base {
+            args.push("t".into());
+        } else {
+            let _ = times;
+        }
+        if args.is_empty() { format!("aux{id}") } else { format!("aux{id}({})", args.join(",")) }
+    }
+
+    /// Sort literals for the free variables of an auxiliary atom's definition.
+    fn bindings_for(&mut self, f: &Formula) -> Vec<String> {
+        let mut doms = self.var_doms.clone();
+        var_domains(f, &mut doms, self.desc);
+        let vars: Vec<(String, Domain)> = free_vars(f).into_iter().filter_map(|v| doms.get(&v).map(|d| (v, *d))).collect();
+        self.bindings(&vars)
+    }
+
+    // ------------------------------------------------------------------ atoms and terms
+
+    fn atom(&mut self, c: &ConstTerm, value: &str, times: &Times) -> String {
+        let mut d = Vec::new();
+        let ct = self.const_term(c, &mut d);
+        let constant = &self.desc.constants[c.id];
+        self.atom_text(constant, &ct, value, times)
+    }
+
+    fn atom_text(&self, c: &Constant, term: &str, value: &str, times: &Times) -> String {
+        if c.is_rigid() {
+            format!("r({term},{value})")
+        } else if c.is_action() {
+            format!("o({term},{value},{})", times.state)
+        } else {
+            format!("h({term},{value},{})", times.state)
+        }
+    }
+
+    fn const_term(&mut self, c: &ConstTerm, derefs: &mut Vec<Deref>) -> String {
+        let name = &self.desc.constants[c.id].name;
+        if c.args.is_empty() {
+            return name.clone();
+        }
+        let args: Vec<String> = c.args.iter().map(|a| self.term(a, derefs)).collect();
+        format!("{name}({})", args.join(","))
+    }
+
+    fn term(&mut self, t: &Term, derefs: &mut Vec<Deref>) -> String {
+        let times = Times { state: "t".into(), horizon: "t".into() };
+        self.term_at(t, derefs, &times)
+    }
+
+    /// ASP text of a term; constants inside it are replaced by fresh variables recorded in
+    /// `derefs` (the caller wraps the formula in the corresponding existential).
+    fn term_at(&mut self, t: &Term, derefs: &mut Vec<Deref>, times: &Times) -> String {
+        match t {
+            Term::Var(v) => v.clone(),
+            Term::Int(n) => n.to_string(),
+            Term::Obj(n, args) if args.is_empty() => n.clone(),
+            Term::Obj(n, args) => {
+                let a: Vec<String> = args.iter().map(|x| self.term_at(x, derefs, times)).collect();
+                format!("{n}({})", a.join(","))
+            }
+            Term::Arith(op, a, b) => {
+                let (x, y) = (self.term_at(a, derefs, times), self.term_at(b, derefs, times));
+                let o = match op {
+                    BinOp::Add => "+",
+                    BinOp::Sub => "-",
+                    BinOp::Mul => "*",
+                    BinOp::Div => "/",
+                    _ => "\\",
+                };
+                format!("({x}{o}{y})")
+            }
+            Term::Neg(a) => format!("-({})", self.term_at(a, derefs, times)),
+            Term::Abs(a) => format!("|{}|", self.term_at(a, derefs, times)),
+            Term::Maxstep => times.horizon.clone(),
+            Term::Const(c) => {
+                if let Some(d) = derefs.iter().find(|d| d.c == **c && d.time.is_none()) {
+                    return d.var.clone();
+                }
+                let var = format!("D'{}", self.aux_id());
+                let dom = self.domain(self.desc.constants[c.id].domain);
+                derefs.push(Deref { var: var.clone(), c: (**c).clone(), dom, time: None });
+                var
+            }
+            Term::At(time, inner) => {
+                let start = derefs.len();
+                let text = self.term_at(inner, derefs, times);
+                for d in &mut derefs[start..] {
+                    d.time.get_or_insert_with(|| (**time).clone());
+                }
+                text
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Placement {
+    /// Only rigid constants: once, in base.
+    Rigid,
+    /// A state law: at state 0 and every later state.
+    Static,
+    /// Head at `t`, `after` part at `t-1`.
+    Dynamic,
+    /// About the actions of transition `t-1`.
+    Action,
+}
+
+fn wrap(atom: &str, mode: Mode) -> String {
+    match mode {
+        Mode::Condition => format!("not not {atom}"),
+        Mode::Plain => atom.to_string(),
+    }
+}
+
+fn cmp_text(c: Cmp) -> &'static str {
+    match c {
+        Cmp::Eq => "=",
+        Cmp::Neq => "!=",
+        Cmp::Lt => "<",
+        Cmp::Gt => ">",
+        Cmp::Le => "<=",
+        Cmp::Ge => ">=",
+    }
+}
+
+fn is_oracle_call(f: &Formula) -> bool {
+    match f {
+        Formula::Pred { oracle, .. } => *oracle,
+        Formula::Not(x) => is_oracle_call(x),
+        Formula::And(xs) => xs.iter().any(is_oracle_call),
+        _ => false,
+    }
+}
+
+fn conjuncts(f: &Formula) -> Vec<&Formula> {
+    match f {
+        Formula::And(xs) => xs.iter().flat_map(conjuncts).collect(),
+        Formula::At(_, x) if matches!(**x, Formula::And(_)) => vec![f],
+        _ => vec![f],
+    }
+}
+
+/// True for `0: F` where F mentions fluents and rigid constants only: such items hold for
+/// every horizon and can constrain the base part directly.
+fn only_at_zero_fluents(f: &Formula, desc: &Description) -> bool {
+    let Formula::At(Term::Int(0), inner) = f else { return false };
+    let mut ok = true;
+    super::check::visit_atoms(inner, &mut |c| ok &= !desc.constants[c].is_action());
+    let mut nested = false;
+    walk(inner, &mut |g| nested |= matches!(g, Formula::At(..)));
+    ok && !nested && !mentions_maxstep(inner)
+}
+
+fn mentions_maxstep(f: &Formula) -> bool {
+    let mut found = false;
+    walk(f, &mut |g| {
+        if let Formula::Cmp(_, a, b) = g {
+            found |= *a == Term::Maxstep || *b == Term::Maxstep;
+        }
+    });
+    found
+}
+
+/// The largest constant time stamp of fluent atoms and of action atoms in a query item.
+fn max_fixed_stamps(f: &Formula, desc: &Description) -> (Option<i64>, Option<i64>) {
+    fn go(f: &Formula, at: Option<i64>, desc: &Description, fl: &mut Option<i64>, ac: &mut Option<i64>) {
+        match f {
+            Formula::At(t, x) => {
+                let k = if let Term::Int(k) = t { Some(*k) } else { None };
+                go(x, k, desc, fl, ac)
+            }
+            Formula::Atom(..) | Formula::Cmp(..) => {
+                if let Some(k) = at {
+                    super::check::visit_atoms(f, &mut |c| {
+                        let slot = if desc.constants[c].is_action() { &mut *ac } else { &mut *fl };
+                        *slot = Some(slot.map_or(k, |m: i64| m.max(k)));
+                    });
+                }
+            }
+            Formula::Not(x) => go(x, at, desc, fl, ac),
+            Formula::Quant { body, .. } => go(body, at, desc, fl, ac),
+            Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| go(x, at, desc, fl, ac)),
+            _ => {}
+        }
+    }
+    let (mut fl, mut ac) = (None, None);
+    go(f, None, desc, &mut fl, &mut ac);
+    (fl, ac)
+}
+
+fn walk(f: &Formula, g: &mut impl FnMut(&Formula)) {
+    g(f);
+    match f {
+        Formula::Not(x) | Formula::At(_, x) => walk(x, g),
+        Formula::Quant { body, .. } => walk(body, g),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| walk(x, g)),
+        _ => {}
+    }
+}
+
+fn term_vars(t: &Term, out: &mut BTreeSet<String>) {
+    match t {
+        Term::Var(v) => {
+            out.insert(v.clone());
+        }
+        Term::Obj(_, args) => args.iter().for_each(|a| term_vars(a, out)),
+        Term::Arith(_, a, b) => {
+            term_vars(a, out);
+            term_vars(b, out);
+        }
+        Term::Neg(a) | Term::Abs(a) => term_vars(a, out),
+        Term::Const(c) => c.args.iter().for_each(|a| term_vars(a, out)),
+        Term::At(a, b) => {
+            term_vars(a, out);
+            term_vars(b, out);
+        }
+        _ => {}
+    }
+}
+
+/// Variables of a formula not bound by its quantifiers.
+fn free_vars(f: &Formula) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    match f {
+        Formula::Atom(c, v) => {
+            c.args.iter().for_each(|a| term_vars(a, &mut out));
+            term_vars(v, &mut out);
+        }
+        Formula::VarAtom { var, value, .. } => {
+            out.insert(var.clone());
+            term_vars(value, &mut out);
+        }
+        Formula::Cmp(_, a, b) => {
+            term_vars(a, &mut out);
+            term_vars(b, &mut out);
+        }
+        Formula::Pred { args, .. } => args.iter().for_each(|a| term_vars(a, &mut out)),
+        Formula::InSort(t, _) => term_vars(t, &mut out),
+        Formula::At(t, x) => {
+            term_vars(t, &mut out);
+            out.extend(free_vars(x));
+        }
+        Formula::Not(x) => out.extend(free_vars(x)),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| out.extend(free_vars(x))),
+        Formula::Quant { vars, body, .. } => {
+            out.extend(free_vars(body));
+            for (v, _) in vars {
+                out.remove(v);
+            }
+        }
+        Formula::True | Formula::False => {}
+    }
+    out
+}
+
+/// The domain of every variable as it is used in the formula (constant arguments, values,
+/// quantifiers), for binding auxiliary definitions.
+fn var_domains(f: &Formula, out: &mut HashMap<String, Domain>, desc: &Description) {
+    fn term(t: &Term, expected: Option<Domain>, out: &mut HashMap<String, Domain>, desc: &Description) {
+        match t {
+            Term::Var(v) => {
+                if let Some(d) = expected {
+                    out.entry(v.clone()).or_insert(d);
+                }
+            }
+            Term::Const(c) => cterm(c, out, desc),
+            Term::Obj(_, args) => args.iter().for_each(|a| term(a, None, out, desc)),
+            Term::Arith(_, a, b) => {
+                term(a, None, out, desc);
+                term(b, None, out, desc);
+            }
+            Term::Neg(a) | Term::Abs(a) => term(a, None, out, desc),
+            Term::At(_, b) => term(b, expected, out, desc),
+            _ => {}
+        }
+    }
+    fn cterm(c: &ConstTerm, out: &mut HashMap<String, Domain>, desc: &Description) {
+        for (a, d) in c.args.iter().zip(&desc.constants[c.id].args) {
+            term(a, Some(*d), out, desc);
+        }
+    }
+    match f {
+        Formula::VarAtom { var, domain, .. } => {
+            out.entry(var.clone()).or_insert(*domain);
+        }
+        Formula::Atom(c, v) => {
+            cterm(c, out, desc);
+            term(v, Some(desc.constants[c.id].domain), out, desc);
+        }
+        Formula::Cmp(_, a, b) => {
+            term(a, None, out, desc);
+            term(b, None, out, desc);
+        }
+        Formula::InSort(t, d) => term(t, Some(*d), out, desc),
+        Formula::Quant { vars, body, .. } => {
+            for (v, d) in vars {
+                out.insert(v.clone(), *d);
+            }
+            var_domains(body, out, desc);
+        }
+        Formula::Not(x) | Formula::At(_, x) => var_domains(x, out, desc),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| var_domains(x, out, desc)),
+        _ => {}
+    }
+}
+
+fn replace_consts(t: &Term, map: &HashMap<ConstTerm, String>) -> Term {
+    match t {
+        Term::Const(c) => match map.get(c.as_ref()) {
+            Some(v) => Term::Var(v.clone()),
+            None => Term::Const(Box::new(ConstTerm { id: c.id, args: c.args.iter().map(|a| replace_consts(a, map)).collect() })),
+        },
+        Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| replace_consts(a, map)).collect()),
+        Term::Arith(op, a, b) => Term::Arith(*op, Box::new(replace_consts(a, map)), Box::new(replace_consts(b, map))),
+        Term::Neg(a) => Term::Neg(Box::new(replace_consts(a, map))),
+        Term::Abs(a) => Term::Abs(Box::new(replace_consts(a, map))),
+        Term::At(t, a) => match a.as_ref() {
+            Term::Const(c) if map.contains_key(c.as_ref()) => Term::Var(map[c.as_ref()].clone()),
+            _ => Term::At(t.clone(), Box::new(replace_consts(a, map))),
+        },
+        other => other.clone(),
+    }
+}
+
+fn rename_term(t: &Term, map: &HashMap<String, String>) -> Term {
+    match t {
+        Term::Var(v) => Term::Var(map.get(v).cloned().unwrap_or_else(|| v.clone())),
+        Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| rename_term(a, map)).collect()),
+        Term::Arith(op, a, b) => Term::Arith(*op, Box::new(rename_term(a, map)), Box::new(rename_term(b, map))),
+        Term::Neg(a) => Term::Neg(Box::new(rename_term(a, map))),
+        Term::Abs(a) => Term::Abs(Box::new(rename_term(a, map))),
+        Term::Const(c) => Term::Const(Box::new(ConstTerm { id: c.id, args: c.args.iter().map(|a| rename_term(a, map)).collect() })),
+        Term::At(t, a) => Term::At(Box::new(rename_term(t, map)), Box::new(rename_term(a, map))),
+        other => other.clone(),
+    }
+}
+
+fn rename_formula(f: &Formula, map: &HashMap<String, String>) -> Formula {
+    let r = |x: &Formula| rename_formula(x, map);
+    match f {
+        Formula::Atom(c, v) => Formula::Atom(
+            ConstTerm { id: c.id, args: c.args.iter().map(|a| rename_term(a, map)).collect() },
+            rename_term(v, map),
+        ),
+        Formula::VarAtom { var, domain, proxy, value } => Formula::VarAtom {
+            var: map.get(var).cloned().unwrap_or_else(|| var.clone()),
+            domain: *domain,
+            proxy: *proxy,
+            value: rename_term(value, map),
+        },
+        Formula::Cmp(op, a, b) => Formula::Cmp(*op, rename_term(a, map), rename_term(b, map)),
+        Formula::Pred { name, args, oracle } => {
+            Formula::Pred { name: name.clone(), args: args.iter().map(|a| rename_term(a, map)).collect(), oracle: *oracle }
+        }
+        Formula::InSort(t, d) => Formula::InSort(rename_term(t, map), *d),
+        Formula::Not(x) => Formula::Not(Box::new(r(x))),
+        Formula::At(t, x) => Formula::At(rename_term(t, map), Box::new(r(x))),
+        Formula::And(xs) => Formula::And(xs.iter().map(r).collect()),
+        Formula::Or(xs) => Formula::Or(xs.iter().map(r).collect()),
+        Formula::Quant { forall, vars, body } => {
+            let mut inner = map.clone();
+            for (v, _) in vars {
+                inner.remove(v);
+            }
+            Formula::Quant { forall: *forall, vars: vars.clone(), body: Box::new(rename_formula(body, &inner)) }
+        }
+        other => other.clone(),
+    }
+}
+
+fn one_line(s: &str) -> String {
+    let s: String = s.split_whitespace().collect::<Vec<_>>().join(" ");
+    if s.chars().count() > 100 { format!("{}…", s.chars().take(100).collect::<String>()) } else { s }
+}
+
+fn kind_name(k: ConstKind) -> &'static str {
+    match k {
+        ConstKind::SimpleFluent => "simpleFluent",
+        ConstKind::InertialFluent => "inertialFluent",
+        ConstKind::SdFluent => "sdFluent",
+        ConstKind::Rigid => "rigid",
+        ConstKind::Action => "action",
+        ConstKind::ExogenousAction => "exogenousAction",
+        ConstKind::AbAction => "abAction",
+        ConstKind::Attribute { .. } => "attribute",
+        ConstKind::AdditiveFluent => "additiveFluent",
+        ConstKind::AdditiveAction => "additiveAction",
+        ConstKind::AbFluent => "abnormality",
+    }
+}
+
+fn describe(c: &Constant, t: &Translator) -> String {
+    let args: Vec<String> = c.args.iter().map(|d| t.desc.sorts[d.sort].name.clone()).collect();
+    if args.is_empty() { c.name.clone() } else { format!("{}({})", c.name, args.join(",")) }
+}

@@ -1,0 +1,420 @@
+//! Solving a translated description with clingo: the incremental horizon loop, model
+//! enumeration, timeouts, statistics, and oracle calls during grounding.
+//!
+//! One `Control` lives for the whole query: each horizon grounds one more `step(t)` and
+//! `check(t)`, never the whole program again. Lengths are tried shortest first; exact
+//! `maxstep :: N` tries N only. The only clingo-facing module besides the planning modes.
+
+use crate::cplus::desc::{ConstId, Description, MaxStep};
+use crate::cplus::translate::Program;
+use crate::oracle::{Oracle, Value};
+use clingo::{
+    ClingoError, Control, ControlCtx, ExternalError, FunctionHandler, GenericControl, Part, ShowType, SolveMode,
+    SolveResult, Symbol, SymbolType, TruthValue, defaults::Non,
+};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+#[derive(Clone, Debug)]
+pub struct SolveOptions {
+    /// Models wanted at the answer length; 0 = all.
+    pub models: usize,
+    pub maxstep: MaxStep,
+    pub timeout: Option<Duration>,
+    /// Extra clingo/clasp options.
+    pub solver_args: Vec<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Satisfiable,
+    Unsatisfiable,
+    /// Timed out (or interrupted) before an answer.
+    Unknown,
+}
+
+impl Outcome {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Outcome::Satisfiable => "SATISFIABLE",
+            Outcome::Unsatisfiable => "UNSATISFIABLE",
+            Outcome::Unknown => "UNKNOWN",
+        }
+    }
+}
+
+/// One model: the atoms true in each state and in each transition, rendered as CCalc does.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct History {
+    pub states: Vec<Vec<String>>,
+    pub actions: Vec<Vec<String>>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Stats {
+    pub translate_s: f64,
+    pub ground_s: f64,
+    pub solve_s: f64,
+    pub total_s: f64,
+    pub atoms: u64,
+    pub rules: u64,
+    pub choices: u64,
+    pub conflicts: u64,
+    pub oracle_calls: usize,
+    pub oracle_cache_hits: usize,
+}
+
+#[derive(Clone, Debug)]
+pub struct Answer {
+    pub outcome: Outcome,
+    /// The length of the histories found.
+    pub maxstep: Option<u32>,
+    /// Lengths tried, in order.
+    pub tried: Vec<u32>,
+    pub models: Vec<History>,
+    /// Every model at that length was enumerated.
+    pub exhausted: bool,
+    pub stats: Stats,
+}
+
+#[derive(Debug)]
+pub enum SolveError {
+    /// The program was rejected by clingo (a bug in the translation, or a bad ASP block).
+    Clingo(String),
+    /// An oracle failed to answer a question.
+    Oracle(String),
+}
+
+impl std::fmt::Display for SolveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolveError::Clingo(m) => write!(f, "clingo: {m}"),
+            SolveError::Oracle(m) => write!(f, "oracle: {m}"),
+        }
+    }
+}
+
+impl From<ClingoError> for SolveError {
+    fn from(e: ClingoError) -> Self {
+        SolveError::Clingo(e.to_string())
+    }
+}
+
+/// Answers `@name(args)` calls during grounding from an [`Oracle`], with a cache: gringo
+/// evaluates the same call again in every rule and every step that reaches it.
+pub struct OracleCalls {
+    oracle: Box<dyn Oracle>,
+    cache: HashMap<(String, Vec<Value>), bool>,
+    pub calls: usize,
+    pub hits: usize,
+    pub error: Option<String>,
+}
+
+impl OracleCalls {
+    pub fn new(oracle: Box<dyn Oracle>) -> Self {
+        OracleCalls { oracle, cache: HashMap::new(), calls: 0, hits: 0, error: None }
+    }
+
+    pub fn predicates(&self) -> Vec<(String, usize)> {
+        self.oracle.predicates()
+    }
+
+    pub fn oracle(&mut self) -> &mut dyn Oracle {
+        self.oracle.as_mut()
+    }
+
+    pub fn ask(&mut self, name: &str, args: Vec<Value>) -> Option<bool> {
+        let key = (name.to_string(), args);
+        if let Some(&v) = self.cache.get(&key) {
+            self.hits += 1;
+            return Some(v);
+        }
+        self.calls += 1;
+        match self.oracle.holds(name, &key.1) {
+            Ok(v) => {
+                self.cache.insert(key, v);
+                Some(v)
+            }
+            Err(e) => {
+                let args: Vec<String> = key.1.iter().map(|a| a.to_string()).collect();
+                self.error.get_or_insert(format!("{name}({}): {e}", args.join(",")));
+                None
+            }
+        }
+    }
+}
+
+struct Handler(Option<Rc<RefCell<OracleCalls>>>);
+
+impl FunctionHandler for Handler {
+    fn on_external_function(
+        &mut self,
+        _location: &clingo::ast::Location,
+        name: &str,
+        arguments: &[Symbol],
+    ) -> Result<Vec<Symbol>, ExternalError> {
+        // Errors are kept in the oracle state: clingo drops the message of an Err (B6).
+        let Some(o) = &self.0 else { return Ok(vec![]) };
+        let args: Option<Vec<Value>> = arguments.iter().map(|s| to_value(*s)).collect();
+        let Some(args) = args else { return Ok(vec![]) };
+        Ok(match o.borrow_mut().ask(name, args) {
+            Some(v) => vec![Symbol::create_number(v as i32)],
+            None => vec![],
+        })
+    }
+}
+
+pub fn to_value(s: Symbol) -> Option<Value> {
+    match s.symbol_type().ok()? {
+        SymbolType::Number => Some(Value::Int(s.number().ok()? as i64)),
+        SymbolType::Function => {
+            let name = s.name().ok()?.to_string();
+            let args = s.arguments().ok()?;
+            if args.is_empty() {
+                Some(Value::Id(name))
+            } else {
+                Some(Value::App(name, args.into_iter().map(to_value).collect::<Option<_>>()?))
+            }
+        }
+        _ => None,
+    }
+}
+
+struct Ctx {
+    non: Non,
+    functions: Handler,
+}
+
+impl ControlCtx for Ctx {
+    type L = Non;
+    type P = Non;
+    type O = Non;
+    type F = Handler;
+    fn logger(&mut self) -> (&mut Non, u32) {
+        (&mut self.non, 0)
+    }
+    fn propagator(&mut self) -> (&mut Non, bool) {
+        (&mut self.non, false)
+    }
+    fn observer(&mut self) -> (&mut Non, bool) {
+        (&mut self.non, false)
+    }
+    fn function_handler(&mut self) -> &mut Handler {
+        &mut self.functions
+    }
+}
+
+type Ctl = GenericControl<Ctx>;
+
+/// Solve one query of a translated description.
+pub fn solve(
+    desc: &Description,
+    program: &Program,
+    opts: &SolveOptions,
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+) -> Result<Answer, SolveError> {
+    let start = Instant::now();
+    let deadline = opts.timeout.map(|d| start + d);
+    let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), opts.models.to_string()];
+    if opts.models != 1 {
+        // Count histories, not answer sets: auxiliary atoms must never multiply models.
+        args.push("--project=show".into());
+    }
+    args.extend(opts.solver_args.iter().cloned());
+    let ctl: Control = clingo::control(args)?;
+    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler(oracle.clone()) });
+    ctl.add("base", &[], &program.base)?;
+    ctl.add("step", &["t"], &program.step)?;
+    ctl.add("check", &["t"], &program.check)?;
+
+    let (imin, imax) = match opts.maxstep {
+        MaxStep::Exact(n) => (n, Some(n)),
+        MaxStep::Range(a, b) => (a, b),
+    };
+    let decoder = Decoder::new(desc);
+    let mut stats = Stats::default();
+    let mut tried = Vec::new();
+    let mut t: u32 = 0;
+    loop {
+        let n = Symbol::create_number(t as i32);
+        if t > 0 {
+            if let Some(l) = query_literal(&ctl, t - 1)? {
+                ctl.release_external(l)?;
+            }
+        }
+        let first = if t == 0 { Part::new("base", vec![])? } else { Part::new("step", vec![n])? };
+        let g0 = Instant::now();
+        ctl.ground(&[first, Part::new("check", vec![n])?])?;
+        stats.ground_s += g0.elapsed().as_secs_f64();
+        if let Some(o) = &oracle {
+            if let Some(e) = o.borrow().error.clone() {
+                return Err(SolveError::Oracle(e));
+            }
+        }
+        let timed_out = deadline.is_some_and(|d| Instant::now() >= d);
+        if t >= imin && !timed_out {
+            tried.push(t);
+            if let Some(l) = query_literal(&ctl, t)? {
+                ctl.assign_external(l, TruthValue::True)?;
+            }
+            let s0 = Instant::now();
+            let (result, models, interrupted, c) = enumerate(ctl, &decoder, t, deadline)?;
+            ctl = c;
+            stats.solve_s += s0.elapsed().as_secs_f64();
+            read_stats(&ctl, &mut stats);
+            if interrupted {
+                return Ok(finish(Outcome::Unknown, None, tried, models, false, stats, start, &oracle));
+            }
+            if result.contains(SolveResult::SATISFIABLE) {
+                let exhausted = result.contains(SolveResult::EXHAUSTED);
+                return Ok(finish(Outcome::Satisfiable, Some(t), tried, models, exhausted, stats, start, &oracle));
+            }
+        }
+        if timed_out {
+            return Ok(finish(Outcome::Unknown, None, tried, Vec::new(), false, stats, start, &oracle));
+        }
+        if imax.is_some_and(|m| t >= m) {
+            return Ok(finish(Outcome::Unsatisfiable, None, tried, Vec::new(), true, stats, start, &oracle));
+        }
+        t += 1;
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    outcome: Outcome,
+    maxstep: Option<u32>,
+    tried: Vec<u32>,
+    models: Vec<History>,
+    exhausted: bool,
+    mut stats: Stats,
+    start: Instant,
+    oracle: &Option<Rc<RefCell<OracleCalls>>>,
+) -> Answer {
+    stats.total_s = start.elapsed().as_secs_f64();
+    if let Some(o) = oracle {
+        let o = o.borrow();
+        stats.oracle_calls = o.calls;
+        stats.oracle_cache_hits = o.hits;
+    }
+    Answer { outcome, maxstep, tried, models, exhausted, stats }
+}
+
+fn query_literal(ctl: &Ctl, t: u32) -> Result<Option<clingo::SolverLiteral>, ClingoError> {
+    let q = Symbol::create_function("query", &[Symbol::create_number(t as i32)], true)?;
+    let sig = clingo::Signature::new("query", 1, true)?;
+    for a in ctl.symbolic_atoms()?.iter_with_signature(sig)? {
+        if a.symbol()? == q {
+            return Ok(Some(a.literal()?));
+        }
+    }
+    Ok(None)
+}
+
+type Enumerated = (SolveResult, Vec<History>, bool, Ctl);
+
+fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant>) -> Result<Enumerated, ClingoError> {
+    let mut h = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
+    let mut models = Vec::new();
+    let mut interrupted = false;
+    loop {
+        // clingo's wait overflows on huge durations: wait in bounded slices.
+        let ready = loop {
+            let left = deadline.map_or(Duration::from_secs(3600), |d| d.saturating_duration_since(Instant::now()));
+            if h.wait(left.min(Duration::from_secs(3600))) {
+                break true;
+            }
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                break false;
+            }
+        };
+        if !ready {
+            h.cancel()?;
+            interrupted = true;
+            break;
+        }
+        match h.model()? {
+            Some(m) => {
+                models.push(decoder.history(&m.symbols(ShowType::SHOWN)?, horizon));
+                h.resume()?;
+            }
+            None => break,
+        }
+    }
+    let result = h.get()?;
+    let ctl = h.close()?;
+    Ok((result, models, interrupted, ctl))
+}
+
+fn read_stats(ctl: &Ctl, stats: &mut Stats) {
+    let Ok(s) = ctl.statistics() else { return };
+    let Ok(root) = s.root() else { return };
+    let get = |path: &str| s.map_at(root, path).and_then(|k| s.value_get(k)).unwrap_or(0.0) as u64;
+    stats.choices += get("solving.solvers.choices");
+    stats.conflicts += get("solving.solvers.conflicts");
+    stats.atoms = stats.atoms.max(get("problem.lp.atoms"));
+    stats.rules = stats.rules.max(get("problem.lp.rules"));
+}
+
+/// Turns model symbols back into C+ atoms.
+struct Decoder {
+    by_name: HashMap<(String, usize), (ConstId, bool)>,
+}
+
+impl Decoder {
+    fn new(desc: &Description) -> Self {
+        let by_name = desc
+            .constants
+            .iter()
+            .enumerate()
+            .map(|(i, c)| ((c.name.clone(), c.args.len()), (i, c.boolean)))
+            .collect();
+        Decoder { by_name }
+    }
+
+    fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
+        let n = horizon as usize;
+        let mut states: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n + 1];
+        let mut actions: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n];
+        for s in symbols {
+            let (Ok(name), Ok(args)) = (s.name(), s.arguments()) else { continue };
+            let (slot, c, v) = match (name, args.as_slice()) {
+                ("h", [c, v, t]) => match t.number() {
+                    Ok(t) if (t as usize) <= n => (&mut states[t as usize], *c, *v),
+                    _ => continue,
+                },
+                ("o", [c, v, t]) => match t.number() {
+                    Ok(t) if (t as usize) < n => (&mut actions[t as usize], *c, *v),
+                    _ => continue,
+                },
+                ("r", [c, v]) => (&mut states[0], *c, *v),
+                _ => continue,
+            };
+            let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
+            let Some(&(id, boolean)) = self.by_name.get(&key) else { continue };
+            let value = v.to_string();
+            let text = if boolean {
+                if value != "true" {
+                    continue;
+                }
+                c.to_string()
+            } else if value == "none" {
+                continue;
+            } else {
+                format!("{c}={value}")
+            };
+            slot.push((id, text));
+        }
+        let render = |v: Vec<Vec<(ConstId, String)>>| -> Vec<Vec<String>> {
+            v.into_iter()
+                .map(|mut xs| {
+                    xs.sort();
+                    xs.into_iter().map(|(_, s)| s).collect()
+                })
+                .collect()
+        };
+        History { states: render(states), actions: render(actions) }
+    }
+}
