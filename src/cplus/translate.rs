@@ -601,7 +601,7 @@ impl Translator<'_> {
     }
 
     /// `P(c)` for a constant `c` used as a value is `∃V (c=V ∧ P(V))`: exact under the
-    /// exactly-one-value rule.
+    /// exactly-one-value rule. `derefs` are in the order `term_at` met the constants.
     fn deref_formula(
         &mut self,
         derefs: Vec<Deref>,
@@ -609,21 +609,20 @@ impl Translator<'_> {
         args: &[Term],
         value: &Term,
     ) -> Formula {
-        let mut map = HashMap::new();
         let mut vars = Vec::new();
         let mut atoms = Vec::new();
         for d in &derefs {
-            map.insert(d.c.clone(), d.var.clone());
             vars.push((d.var.clone(), self.desc.constants[d.c.id].domain));
-            let args = d.c.args.iter().map(|a| replace_consts(a, &map)).collect();
-            let atom = Formula::Atom(ConstTerm { id: d.c.id, args }, Term::Var(d.var.clone()));
+            self.var_doms.insert(d.var.clone(), self.desc.constants[d.c.id].domain);
+            let atom = Formula::Atom(d.c.clone(), Term::Var(d.var.clone()));
             atoms.push(match &d.time {
                 Some(t) => Formula::At(t.clone(), Box::new(atom)),
                 None => atom,
             });
         }
-        let args: Vec<Term> = args.iter().map(|a| replace_consts(a, &map)).collect();
-        let value = replace_consts(value, &map);
+        let mut next = 0;
+        let args: Vec<Term> = args.iter().map(|a| replace_seq(a, &derefs, &mut next)).collect();
+        let value = replace_seq(value, &derefs, &mut next);
         atoms.push(rebuild((args, value)));
         Formula::Quant { forall: false, vars, body: Box::new(Formula::And(atoms)) }
     }
@@ -723,9 +722,6 @@ impl Translator<'_> {
             Term::Abs(a) => format!("|{}|", self.term_at(a, derefs, times)),
             Term::Maxstep => times.horizon.clone(),
             Term::Const(c) => {
-                if let Some(d) = derefs.iter().find(|d| d.c == **c && d.time.is_none()) {
-                    return d.var.clone();
-                }
                 let var = format!("D'{}", self.aux_id());
                 let dom = self.domain(self.desc.constants[c.id].domain);
                 derefs.push(Deref { var: var.clone(), c: (**c).clone(), dom, time: None });
@@ -954,20 +950,24 @@ fn var_domains(f: &Formula, out: &mut HashMap<String, Domain>, desc: &Descriptio
     }
 }
 
-fn replace_consts(t: &Term, map: &HashMap<ConstTerm, String>) -> Term {
+/// The term with its constants (outside constant arguments) replaced by the deref variables,
+/// visited in the order `term_at` created them.
+fn replace_seq(t: &Term, derefs: &[Deref], next: &mut usize) -> Term {
     match t {
-        Term::Const(c) => match map.get(c.as_ref()) {
-            Some(v) => Term::Var(v.clone()),
-            None => Term::Const(Box::new(ConstTerm { id: c.id, args: c.args.iter().map(|a| replace_consts(a, map)).collect() })),
-        },
-        Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| replace_consts(a, map)).collect()),
-        Term::Arith(op, a, b) => Term::Arith(*op, Box::new(replace_consts(a, map)), Box::new(replace_consts(b, map))),
-        Term::Neg(a) => Term::Neg(Box::new(replace_consts(a, map))),
-        Term::Abs(a) => Term::Abs(Box::new(replace_consts(a, map))),
-        Term::At(t, a) => match a.as_ref() {
-            Term::Const(c) if map.contains_key(c.as_ref()) => Term::Var(map[c.as_ref()].clone()),
-            _ => Term::At(t.clone(), Box::new(replace_consts(a, map))),
-        },
+        Term::Const(_) => {
+            let v = Term::Var(derefs[*next].var.clone());
+            *next += 1;
+            v
+        }
+        Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| replace_seq(a, derefs, next)).collect()),
+        Term::Arith(op, a, b) => {
+            let a = replace_seq(a, derefs, next);
+            Term::Arith(*op, Box::new(a), Box::new(replace_seq(b, derefs, next)))
+        }
+        Term::Neg(a) => Term::Neg(Box::new(replace_seq(a, derefs, next))),
+        Term::Abs(a) => Term::Abs(Box::new(replace_seq(a, derefs, next))),
+        // The stamp travels with the deref atoms; what is left has no constants.
+        Term::At(_, a) => replace_seq(a, derefs, next),
         other => other.clone(),
     }
 }
