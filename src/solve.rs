@@ -226,8 +226,8 @@ pub fn solve(
     let ctl: Control = clingo::control(args)?;
     let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler(oracle.clone()) });
     ctl.add("base", &[], &program.base)?;
-    ctl.add("step", &["t"], &program.step)?;
-    ctl.add("check", &["t"], &program.check)?;
+    ctl.add("step", &[program.param.as_str()], &program.step)?;
+    ctl.add("check", &[program.param.as_str()], &program.check)?;
 
     let (imin, imax) = match opts.maxstep {
         MaxStep::Exact(n) => (n, Some(n)),

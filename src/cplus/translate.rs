@@ -23,12 +23,16 @@ pub struct Program {
     pub base: String,
     pub step: String,
     pub check: String,
+    /// The name of the horizon parameter of `step` and `check`: `t`, unless the description
+    /// has an identifier `t` (an object named `t` would be replaced by the horizon).
+    pub param: String,
 }
 
 impl Program {
     /// The whole program as one clingo text with `#program` directives.
     pub fn text(&self) -> String {
-        format!("#program base.\n{}\n#program step(t).\n{}\n#program check(t).\n{}", self.base, self.step, self.check)
+        let p = &self.param;
+        format!("#program base.\n{}\n#program step({p}).\n{}\n#program check({p}).\n{}", self.base, self.step, self.check)
     }
 }
 
@@ -123,7 +127,7 @@ impl Translator<'_> {
         for block in &self.desc.asp {
             let _ = writeln!(base, "% ASP block from {}\n{}", self.sources.locate(block.span), block.text.trim());
         }
-        let _ = writeln!(check, "#external query(t).");
+        let _ = writeln!(check, "#external query(§).");
         if let Some(q) = query {
             self.query(q, &mut base, &mut check);
         }
@@ -132,8 +136,24 @@ impl Translator<'_> {
         self.sort_facts(&mut sorts);
         let _ = writeln!(sorts, "#show h/3. #show o/3. #show r/2.");
         base.insert_str(0, &sorts);
-        step.insert_str(0, "sort(step,t). sort(astep,t-1).\n");
-        Program { base, step, check }
+        step.insert_str(0, "sort(step,§). sort(astep,§-1).\n");
+        let param = self.horizon_name();
+        let (step, check) = (step.replace('§', &param), check.replace('§', &param));
+        Program { base, step, check, param }
+    }
+
+    /// A parameter name that no identifier of the description uses.
+    fn horizon_name(&self) -> String {
+        let mut used: BTreeSet<&str> = self.desc.constants.iter().map(|c| c.name.as_str()).collect();
+        used.extend(self.desc.sorts.iter().map(|s| s.name.as_str()));
+        for s in &self.desc.sorts {
+            for m in &s.members {
+                if let crate::oracle::Value::Id(n) | crate::oracle::Value::App(n, _) = m {
+                    used.insert(n);
+                }
+            }
+        }
+        (0..).map(|i| if i == 0 { "t".to_string() } else { format!("t{i}") }).find(|c| !used.contains(c.as_str())).unwrap()
     }
 
     fn sort_facts(&mut self, out: &mut String) {
@@ -198,18 +218,18 @@ impl Translator<'_> {
                 ConstKind::SimpleFluent | ConstKind::InertialFluent | ConstKind::AdditiveFluent => {
                     let _ = writeln!(base, "1 {{ h({term},V,0) : sort({dom},V) }} 1{guard}.");
                     if c.kind == ConstKind::InertialFluent {
-                        let _ = writeln!(step, "{{ h({term},V,t) }} :- {comma}h({term},V,t-1).");
+                        let _ = writeln!(step, "{{ h({term},V,§) }} :- {comma}h({term},V,§-1).");
                     }
                     if c.kind == ConstKind::AdditiveFluent {
                         let _ = writeln!(
                             step,
-                            "h({term},V+S,t) :- {comma}h({term},V,t-1), S = #sum {{ N,Id : contrib({term},N,Id,t-1) }}, sort({dom},V+S)."
+                            "h({term},V+S,§) :- {comma}h({term},V,§-1), S = #sum {{ N,Id : contrib({term},N,Id,§-1) }}, sort({dom},V+S)."
                         );
                     }
-                    let _ = writeln!(step, "{}", self.unique(&format!("h({term},V,t)"), &dom, &comma));
+                    let _ = writeln!(step, "{}", self.unique(&format!("h({term},V,§)"), &dom, &comma));
                 }
                 ConstKind::SdFluent | ConstKind::AbFluent => {
-                    for (part, time) in [(&mut *base, "0"), (&mut *step, "t")] {
+                    for (part, time) in [(&mut *base, "0"), (&mut *step, "§")] {
                         if c.kind == ConstKind::AbFluent {
                             let _ = writeln!(part, "{{ h({term},false,{time}) }}{guard}.");
                         }
@@ -217,28 +237,28 @@ impl Translator<'_> {
                     }
                 }
                 ConstKind::ExogenousAction => {
-                    let _ = writeln!(step, "1 {{ o({term},V,t-1) : sort({dom},V) }} 1{guard}.");
+                    let _ = writeln!(step, "1 {{ o({term},V,§-1) : sort({dom},V) }} 1{guard}.");
                 }
                 ConstKind::Action => {
-                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,§-1)"), &dom, &comma));
                 }
                 ConstKind::AbAction => {
-                    let _ = writeln!(step, "{{ o({term},false,t-1) }}{guard}.");
-                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                    let _ = writeln!(step, "{{ o({term},false,§-1) }}{guard}.");
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,§-1)"), &dom, &comma));
                 }
                 ConstKind::Attribute { of } => {
                     let a = &self.desc.constants[of];
                     let a_term = if a.args.is_empty() { a.name.clone() } else { format!("{}({})", a.name, vars[..a.args.len()].join(",")) };
-                    let _ = writeln!(step, "1 {{ o({term},V,t-1) : sort({dom},V) }} 1{guard}.");
-                    let _ = writeln!(step, ":- {comma}o({term},none,t-1), o({a_term},true,t-1).");
-                    let _ = writeln!(step, ":- {comma}o({term},V,t-1), V != none, o({a_term},false,t-1).");
+                    let _ = writeln!(step, "1 {{ o({term},V,§-1) : sort({dom},V) }} 1{guard}.");
+                    let _ = writeln!(step, ":- {comma}o({term},none,§-1), o({a_term},true,§-1).");
+                    let _ = writeln!(step, ":- {comma}o({term},V,§-1), V != none, o({a_term},false,§-1).");
                 }
                 ConstKind::AdditiveAction => {
                     let _ = writeln!(
                         step,
-                        "o({term},S,t-1) :- {comma}S = #sum {{ N,Id : contrib({term},N,Id,t-1) }}, sort({dom},S)."
+                        "o({term},S,§-1) :- {comma}S = #sum {{ N,Id : contrib({term},N,Id,§-1) }}, sort({dom},S)."
                     );
-                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,t-1)"), &dom, &comma));
+                    let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,§-1)"), &dom, &comma));
                 }
             }
             let _ = id;
@@ -282,7 +302,7 @@ impl Translator<'_> {
                 "V".to_string()
             };
             let cond = if cond.is_empty() { String::new() } else { format!(" : {}", cond.join(", ")) };
-            elems.push(format!("{term},{value} : o({term},{value},t-1){}", cond.replacen(" : ", ", ", 1)));
+            elems.push(format!("{term},{value} : o({term},{value},§-1){}", cond.replacen(" : ", ", ", 1)));
         }
         if !elems.is_empty() {
             let _ = writeln!(step, "% noconcurrency\n:- #count {{ {} }} > 1.", elems.join("; "));
@@ -298,7 +318,7 @@ impl Translator<'_> {
             LawBody::Increment { action, target, amount, cond } => {
                 let target_is_action = self.desc.constants[target.id].is_action();
                 let _ = target_is_action;
-                let times = Times { state: "t-1".into(), horizon: "t".into() };
+                let times = Times { state: "§-1".into(), horizon: "§".into() };
                 let mut out = Out { rules: Vec::new(), part: Part::Step };
                 let mut body = self.bindings(&law.vars);
                 let mut derefs = Vec::new();
@@ -314,7 +334,7 @@ impl Translator<'_> {
                 let vars: Vec<&str> = law.vars.iter().map(|(v, _)| v.as_str()).collect();
                 let id = self.aux_id();
                 let id_term = if vars.is_empty() { format!("law{id}") } else { format!("law{id}({})", vars.join(",")) };
-                let rule = format!("contrib({target_term},{amount_term},{id_term},t-1) :- {}.", body.join(", "));
+                let rule = format!("contrib({target_term},{amount_term},{id_term},§-1) :- {}.", body.join(", "));
                 let _ = writeln!(step, "{header}");
                 for r in out.rules {
                     let _ = writeln!(step, "{r}");
@@ -328,10 +348,10 @@ impl Translator<'_> {
                     Placement::Rigid => vec![(Part::Base, Times { state: "0".into(), horizon: "0".into() })],
                     Placement::Static => vec![
                         (Part::Base, Times { state: "0".into(), horizon: "0".into() }),
-                        (Part::Step, Times { state: "t".into(), horizon: "t".into() }),
+                        (Part::Step, Times { state: "§".into(), horizon: "§".into() }),
                     ],
-                    Placement::Dynamic => vec![(Part::Step, Times { state: "t".into(), horizon: "t".into() })],
-                    Placement::Action => vec![(Part::Step, Times { state: "t-1".into(), horizon: "t".into() })],
+                    Placement::Dynamic => vec![(Part::Step, Times { state: "§".into(), horizon: "§".into() })],
+                    Placement::Action => vec![(Part::Step, Times { state: "§-1".into(), horizon: "§".into() })],
                 };
                 for (part, times) in instances {
                     let text = self.causal(law, head, cond, prior.as_ref(), &times, part);
@@ -388,7 +408,7 @@ impl Translator<'_> {
     fn causal(&mut self, law: &CheckedLaw, head: &Head, cond: &Formula, prior: Option<&Formula>, times: &Times, part: Part) -> String {
         let mut out = Out { rules: Vec::new(), part };
         let mut body = self.bindings(&law.vars);
-        let prev = Times { state: "t-1".into(), horizon: times.horizon.clone() };
+        let prev = Times { state: "§-1".into(), horizon: times.horizon.clone() };
         if let Some(p) = prior {
             self.compile(p, true, Mode::Plain, &prev, &mut body, &mut out);
         }
@@ -451,10 +471,10 @@ impl Translator<'_> {
                 let (part, times) = if fixed_zero {
                     (Part::Base, Times { state: "0".into(), horizon: "0".into() })
                 } else {
-                    (Part::Check, Times { state: "t".into(), horizon: "t".into() })
+                    (Part::Check, Times { state: "§".into(), horizon: "§".into() })
                 };
                 let mut out = Out { rules: Vec::new(), part };
-                let mut body = if part == Part::Check { vec!["query(t)".to_string()] } else { Vec::new() };
+                let mut body = if part == Part::Check { vec!["query(§)".to_string()] } else { Vec::new() };
                 self.var_doms = item.vars.iter().cloned().collect();
                 let used = free_vars(conjunct);
                 let vars: Vec<(String, Domain)> = item.vars.iter().filter(|(v, _)| used.contains(v)).cloned().collect();
@@ -471,10 +491,10 @@ impl Translator<'_> {
                 if part == Part::Check {
                     let (fl, ac) = max_fixed_stamps(conjunct, self.desc);
                     if let Some(k) = fl.filter(|k| *k > 0) {
-                        let _ = writeln!(check, ":- query(t), t < {k}.");
+                        let _ = writeln!(check, ":- query(§), § < {k}.");
                     }
                     if let Some(k) = ac {
-                        let _ = writeln!(check, ":- query(t), t < {}.", k + 1);
+                        let _ = writeln!(check, ":- query(§), § < {}.", k + 1);
                     }
                 }
             }
@@ -648,7 +668,7 @@ impl Translator<'_> {
         let id = self.aux_id();
         let mut args: Vec<String> = free_vars(f).into_iter().collect();
         if part != Part::Base {
-            args.push("t".into());
+            args.push("§".into());
         } else {
             let _ = times;
         }
@@ -692,7 +712,7 @@ impl Translator<'_> {
     }
 
     fn term(&mut self, t: &Term, derefs: &mut Vec<Deref>) -> String {
-        let times = Times { state: "t".into(), horizon: "t".into() };
+        let times = Times { state: "§".into(), horizon: "§".into() };
         self.term_at(t, derefs, &times)
     }
 
