@@ -1,3 +1,13 @@
 //! Perception: simulated RGB-D scenes of RoboCup@Work objects, segmentation, recognition and
 //! the geometric checks that answer the planner's external predicates. Must not depend on
 //! clingo or the C+ frontend; it is reached only through [`crate::oracle::Oracle`].
+
+pub mod error;
+pub mod geometry;
+pub mod models;
+pub mod scene;
+
+pub use error::{PerceptionError, Result};
+pub use geometry::{Cell, Grid, Orientation};
+pub use models::{Model, ModelDb};
+pub use scene::{Camera, Placed, Scene};

@@ -1,0 +1,324 @@
+//! Scene files (`scenes/*.toml`): the work area, the camera, the objects with their true poses,
+//! and the task. A scene is ground truth: the simulator renders it and the plan validator
+//! replays plans on it, but perception never reads its objects (only the grid, the camera
+//! calibration and the task's names and prior cells).
+//!
+//! Invariants after `Scene::validate`: every model is known, every cell is on the grid, every
+//! `on` refers to an earlier-resolvable object without cycles, and no two objects overlap.
+
+use super::error::{PerceptionError, Result, toml_error};
+use super::geometry::{Cell, Grid, Orientation};
+use super::models::{ModelDb, tight_aabb};
+use parry3d::math::{Pose, Vec3};
+use parry3d::query;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Pinhole camera: intrinsics and pose (looking from `position` at `target`, z up).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    pub position: [f32; 3],
+    pub target: [f32; 3],
+    pub fx: f32,
+    pub fy: f32,
+    pub cx: f32,
+    pub cy: f32,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Camera {
+    /// A Kinect v1 depth camera (nominal focal length 571.26 px at 640×480) standing at the
+    /// robot's side of the table, about 0.9 m from the grid and 46° down.
+    pub fn kinect(grid: &Grid) -> Camera {
+        let (w, d) = grid.size();
+        Camera {
+            position: [-w / 2.0, -0.5, 0.75],
+            target: [-w / 2.0, d / 2.0, 0.0],
+            fx: 571.26,
+            fy: 571.26,
+            cx: 319.5,
+            cy: 239.5,
+            width: 640,
+            height: 480,
+        }
+    }
+
+    /// Camera-to-table pose, camera axes as in PCL/OpenCV: x right, y down, z forward.
+    pub fn pose(&self) -> Pose {
+        let eye = Vec3::from(self.position);
+        let forward = (Vec3::from(self.target) - eye).normalize();
+        let right = forward.cross(Vec3::Z).normalize();
+        let down = forward.cross(right);
+        let rot = parry3d::math::Rot3::from_mat3(&parry3d::math::Mat3::from_cols(right, down, forward));
+        Pose::from_parts(eye, rot)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    pub name: String,
+    pub model: String,
+    /// The cell it stands in; for a stacked object, taken from its support.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell: Option<Cell>,
+    /// Name of the object it is stacked on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub on: Option<String>,
+    pub orientation: Orientation,
+    /// Small pose error: [dx m, dy m, yaw degrees].
+    #[serde(default)]
+    pub jitter: [f32; 3],
+}
+
+/// One arrow of the task: an object (by task name) goes to a cell or onto another object.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Goal {
+    pub object: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell: Option<Cell>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub on: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<Orientation>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Task {
+    #[serde(default)]
+    pub description: String,
+    /// Scene objects that the task calls obj1, obj2, … in this order.
+    #[serde(default)]
+    pub objects: Vec<String>,
+    #[serde(default)]
+    pub goal: Vec<Goal>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    #[serde(default)]
+    pub name: String,
+    pub grid: Grid,
+    /// Table top size [x, y] in metres, centred on the grid, top at z = 0.
+    #[serde(default = "default_table")]
+    pub table: [f32; 2],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<Camera>,
+    #[serde(default, rename = "object")]
+    pub objects: Vec<ObjectSpec>,
+    #[serde(default)]
+    pub task: Task,
+}
+
+fn default_table() -> [f32; 2] {
+    [0.80, 0.50]
+}
+
+/// An object at its true pose, resolved against the model database.
+#[derive(Clone, Debug)]
+pub struct Placed {
+    pub name: String,
+    pub model: usize,
+    pub pose: Pose,
+    pub cell: Cell,
+    pub orientation: Orientation,
+    /// Name of the object it rests on, if stacked.
+    pub on: Option<String>,
+}
+
+impl Scene {
+    pub fn load(path: &Path, db: &ModelDb) -> Result<(Scene, Vec<Placed>)> {
+        let text = std::fs::read_to_string(path).map_err(|e| PerceptionError::file(path, e.to_string()))?;
+        let scene: Scene = toml::from_str(&text).map_err(|e| toml_error(path, &text, &e))?;
+        let placed = scene.validate(db).map_err(|e| e.in_file(path))?;
+        Ok((scene, placed))
+    }
+
+    pub fn camera(&self) -> Camera {
+        self.camera.clone().unwrap_or_else(|| Camera::kinect(&self.grid))
+    }
+
+    /// Resolve models, cells and stacks into true poses and reject impossible scenes.
+    pub fn validate(&self, db: &ModelDb) -> Result<Vec<Placed>> {
+        if self.grid.cols == 0 || self.grid.rows == 0 || !(self.grid.cell > 0.0) {
+            return Err(PerceptionError::invalid("grid needs cols, rows ≥ 1 and cell > 0"));
+        }
+        let mut placed: Vec<Placed> = Vec::with_capacity(self.objects.len());
+        // Supports must come first; resolve in dependency order, at most n passes.
+        let mut pending: Vec<&ObjectSpec> = self.objects.iter().collect();
+        for spec in &self.objects {
+            if self.objects.iter().filter(|o| o.name == spec.name).count() > 1 {
+                return Err(PerceptionError::invalid(format!("object `{}` is defined twice", spec.name)));
+            }
+        }
+        while !pending.is_empty() {
+            let before = pending.len();
+            let mut rest = Vec::new();
+            for spec in pending {
+                match self.place(spec, db, &placed)? {
+                    Some(p) => placed.push(p),
+                    None => rest.push(spec),
+                }
+            }
+            if rest.len() == before {
+                let names: Vec<&str> = rest.iter().map(|s| s.name.as_str()).collect();
+                return Err(PerceptionError::invalid(format!("objects {} are stacked on unknown objects or in a cycle", names.join(", "))));
+            }
+            pending = rest;
+        }
+        // Keep the file's order.
+        placed.sort_by_key(|p| self.objects.iter().position(|o| o.name == p.name));
+        self.check_overlaps(db, &placed)?;
+        for (k, name) in self.task.objects.iter().enumerate() {
+            if !placed.iter().any(|p| &p.name == name) {
+                return Err(PerceptionError::invalid(format!("task object obj{} = `{name}` is not in the scene", k + 1)));
+            }
+        }
+        for g in &self.task.goal {
+            if let Some(c) = g.cell {
+                self.grid.check(c)?;
+            }
+        }
+        Ok(placed)
+    }
+
+    fn place(&self, spec: &ObjectSpec, db: &ModelDb, placed: &[Placed]) -> Result<Option<Placed>> {
+        let model_index = db.index(&spec.model).map_err(|e| PerceptionError::invalid(format!("object `{}`: {e}", spec.name)))?;
+        let model = &db.models[model_index];
+        let [dx, dy, yaw_deg] = spec.jitter;
+        if spec.jitter.iter().any(|v| !v.is_finite()) {
+            return Err(PerceptionError::invalid(format!("object `{}`: jitter must be finite", spec.name)));
+        }
+        let (cell, base, on, support_xy) = match (&spec.on, spec.cell) {
+            (Some(_), Some(_)) | (None, None) => {
+                return Err(PerceptionError::invalid(format!("object `{}` needs exactly one of `cell` and `on`", spec.name)));
+            }
+            (None, Some(cell)) => {
+                let cell = self.grid.check(cell).map_err(|e| PerceptionError::invalid(format!("object `{}`: {e}", spec.name)))?;
+                let c = self.grid.centre(cell);
+                (cell, 0.0, None, [c.x, c.y])
+            }
+            (Some(support), None) => {
+                let Some(i) = placed.iter().position(|p| &p.name == support) else {
+                    return Ok(None);
+                };
+                let s = &placed[i];
+                let aabb = tight_aabb(&db.models[s.model].shape, &s.pose);
+                let c = aabb.center();
+                (s.cell, aabb.maxs.z, Some(s.name.clone()), [c.x, c.y])
+            }
+        };
+        let pose = model.pose(spec.orientation, yaw_deg.to_radians(), [support_xy[0] + dx, support_xy[1] + dy], base);
+        Ok(Some(Placed { name: spec.name.clone(), model: model_index, pose, cell, orientation: spec.orientation, on }))
+    }
+
+    fn check_overlaps(&self, db: &ModelDb, placed: &[Placed]) -> Result<()> {
+        // Resting and stacked objects touch; only penetration deeper than this is an overlap.
+        const TOUCH: f32 = 1e-4;
+        for (a, pa) in placed.iter().enumerate() {
+            for pb in &placed[a + 1..] {
+                let (sa, sb) = (&db.models[pa.model].shape, &db.models[pb.model].shape);
+                let contact = query::contact(&pa.pose, sa.as_ref(), &pb.pose, sb.as_ref(), 0.0).ok().flatten();
+                if contact.is_some_and(|c| c.dist < -TOUCH) {
+                    return Err(PerceptionError::invalid(format!("objects `{}` and `{}` overlap", pa.name, pb.name)));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The task's prior cell for each task object (obj1, obj2, …), used for data association.
+    pub fn task_priors(&self) -> Vec<(String, Cell)> {
+        self.task
+            .objects
+            .iter()
+            .enumerate()
+            .filter_map(|(k, name)| {
+                let cell = self.prior_cell(name)?;
+                Some((format!("obj{}", k + 1), cell))
+            })
+            .collect()
+    }
+
+    fn prior_cell(&self, name: &str) -> Option<Cell> {
+        let spec = self.objects.iter().find(|o| o.name == name)?;
+        match (&spec.cell, &spec.on) {
+            (Some(c), _) => Some(*c),
+            (None, Some(support)) => self.prior_cell(support),
+            (None, None) => None,
+        }
+    }
+
+    /// A random scene of `n` objects, one per cell, with random models, orientations and small
+    /// pose jitter; the first min(n, 3) objects are the task's obj1… Deterministic in `seed`.
+    pub fn random(db: &ModelDb, grid: Grid, n: usize, seed: u64) -> Scene {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut cells: Vec<Cell> = grid.cells().collect();
+        let n = n.min(cells.len());
+        let mut objects = Vec::with_capacity(n);
+        for k in 0..n {
+            let cell = cells.swap_remove(rng.random_range(0..cells.len()));
+            let model = &db.models[rng.random_range(0..db.models.len())];
+            let orientation = Orientation::ALL[rng.random_range(0..3)];
+            let jitter = [rng.random_range(-0.008..0.008), rng.random_range(-0.008..0.008), rng.random_range(-8.0..8.0)];
+            objects.push(ObjectSpec { name: format!("o{k}"), model: model.name.clone(), cell: Some(cell), on: None, orientation, jitter });
+        }
+        let task = Task {
+            description: format!("random scene {seed}"),
+            objects: objects.iter().take(3).map(|o| o.name.clone()).collect(),
+            goal: Vec::new(),
+        };
+        Scene { name: format!("random-{seed}"), grid, table: default_table(), camera: None, objects, task }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(objects: &str) -> std::result::Result<Vec<Placed>, String> {
+        let text = format!("[grid]\ncols = 5\nrows = 3\ncell = 0.15\n{objects}");
+        let scene: Scene = toml::from_str(&text).map_err(|e| e.to_string())?;
+        scene.validate(&ModelDb::builtin()).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn stacks_rest_on_their_support() {
+        let placed = scene(
+            "[[object]]\nname = \"a\"\nmodel = \"S40_40_G\"\ncell = \"loc_1x1\"\norientation = \"horiz_x\"\n\
+             [[object]]\nname = \"b\"\nmodel = \"M20_100\"\non = \"a\"\norientation = \"vert\"\n",
+        )
+        .unwrap();
+        assert_eq!(placed[1].cell, placed[0].cell);
+        assert!((placed[1].pose.translation.z - 0.040).abs() < 1e-5);
+    }
+
+    #[test]
+    fn impossible_scenes_are_rejected() {
+        let obj = |name: &str, model: &str, cell: &str| format!("[[object]]\nname = \"{name}\"\nmodel = \"{model}\"\ncell = \"{cell}\"\norientation = \"vert\"\n");
+        assert!(scene(&obj("a", "M42", "loc_0x0")).unwrap_err().contains("unknown model"));
+        assert!(scene(&obj("a", "M20", "loc_7x0")).unwrap_err().contains("off the 5x3 grid"));
+        let two = obj("a", "M20", "loc_0x0") + &obj("b", "M30", "loc_0x0");
+        assert!(scene(&two).unwrap_err().contains("overlap"));
+        let ok = obj("a", "M20", "loc_0x0") + &obj("b", "M30", "loc_1x0");
+        assert!(scene(&ok).is_ok());
+    }
+
+    #[test]
+    fn random_scenes_are_valid_and_deterministic() {
+        let db = ModelDb::builtin();
+        let grid = Grid { cols: 5, rows: 3, cell: 0.15 };
+        for seed in 0..20 {
+            let s = Scene::random(&db, grid, 8, seed);
+            assert_eq!(s, Scene::random(&db, grid, 8, seed));
+            s.validate(&db).unwrap();
+        }
+    }
+}
