@@ -11,3 +11,8 @@ pub use error::{PerceptionError, Result};
 pub use geometry::{Cell, Grid, Orientation};
 pub use models::{Model, ModelDb};
 pub use scene::{Camera, Placed, Scene};
+pub mod cloud;
+pub mod sensor;
+pub use cloud::Cloud;
+pub mod features;
+pub mod segment;
