@@ -16,3 +16,5 @@ pub mod sensor;
 pub use cloud::Cloud;
 pub mod features;
 pub mod segment;
+pub mod bottom_up;
+pub mod fpfh;
