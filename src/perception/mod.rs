@@ -18,3 +18,5 @@ pub mod features;
 pub mod segment;
 pub mod bottom_up;
 pub mod fpfh;
+pub mod recognize;
+pub mod checks;

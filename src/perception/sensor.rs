@@ -8,6 +8,7 @@
 use super::cloud::Cloud;
 use super::models::{ModelDb, cuboid, tight_aabb};
 use super::scene::{Camera, Placed};
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::math::{Pose, Vec3};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d::query::Ray;
@@ -55,6 +56,7 @@ impl Default for SensorConfig {
 pub struct World {
     shapes: Vec<(SharedShape, Pose, [u8; 3], f32)>,
     bvh: Bvh,
+    bounds: Aabb,
 }
 
 impl World {
@@ -71,7 +73,8 @@ impl World {
             shapes.push((m.shape.clone(), o.pose, m.colour, m.dropout));
         }
         let aabbs: Vec<_> = shapes.iter().map(|(s, p, ..)| tight_aabb(s, p)).collect();
-        World { bvh: Bvh::from_leaves(BvhBuildStrategy::default(), &aabbs), shapes }
+        let bounds = aabbs.iter().fold(Aabb::new_invalid(), |a, b| a.merged(b));
+        World { bvh: Bvh::from_leaves(BvhBuildStrategy::default(), &aabbs), shapes, bounds }
     }
 
     /// Nearest hit: (shape index, distance along the unit ray, surface normal).
@@ -90,15 +93,39 @@ impl World {
 pub fn capture(world: &World, camera: &Camera, config: &SensorConfig) -> Cloud {
     let pose = camera.pose();
     let (w, h) = (camera.width as usize, camera.height as usize);
+    let (us, vs) = pixel_window(world, camera, &pose);
     let rows: Vec<Vec<([f32; 3], [u8; 3])>> = (0..h)
         .into_par_iter()
         .map(|v| {
             let mut rng = ChaCha8Rng::seed_from_u64(config.seed ^ ((v as u64 + 1) * 0x9E37_79B9_7F4A_7C15));
-            (0..w).map(|u| pixel(world, camera, &pose, config, u as f32, v as f32, &mut rng)).collect()
+            (0..w)
+                .map(|u| if us.contains(&u) && vs.contains(&v) { pixel(world, camera, &pose, config, u as f32, v as f32, &mut rng) } else { MISSING })
+                .collect()
         })
         .collect();
     let (points, colours) = rows.into_iter().flatten().unzip();
     Cloud { width: camera.width, height: camera.height, points, colours }
+}
+
+/// Pixels whose rays can hit the world: the image of its bounding box (all pixels if part of
+/// the box is behind the camera). Skipping the rest keeps small reference scenes cheap.
+fn pixel_window(world: &World, cam: &Camera, pose: &Pose) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+    let full = (0..cam.width as usize, 0..cam.height as usize);
+    let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+    for corner in world.bounds.vertices() {
+        let c = pose.inverse_transform_point(corner);
+        if c.z <= 1e-3 {
+            return full;
+        }
+        let uv = [cam.fx * c.x / c.z + cam.cx, cam.fy * c.y / c.z + cam.cy];
+        for k in 0..2 {
+            lo[k] = lo[k].min(uv[k]);
+            hi[k] = hi[k].max(uv[k]);
+        }
+    }
+    // Lateral jitter and the window's rounding: a few pixels of slack.
+    let clip = |a: f32, b: f32, n: u32| ((a - 3.0).max(0.0) as usize)..((b + 4.0).clamp(0.0, n as f32) as usize);
+    (clip(lo[0], hi[0], cam.width), clip(lo[1], hi[1], cam.height))
 }
 
 const MISSING: ([f32; 3], [u8; 3]) = ([f32::NAN; 3], [0; 3]);
