@@ -1,6 +1,8 @@
 //! Command-line interface: argument parsing and dispatch. Each subcommand lives in its own
 //! module and only turns library results into text, JSON and exit codes.
 
+mod perceive;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -12,9 +14,21 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
+    Perceive(perceive::PerceiveArgs),
+}
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {}
+    let result = match cli.command {
+        Command::Perceive(args) => perceive::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("error: {msg}");
+            ExitCode::FAILURE
+        }
+    }
 }

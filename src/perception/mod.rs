@@ -20,3 +20,8 @@ pub mod bottom_up;
 pub mod fpfh;
 pub mod recognize;
 pub mod checks;
+pub mod external;
+pub mod session;
+pub use external::{GroundTruth, ShapeSource};
+pub use session::{Perception, Timings};
+pub mod io;

@@ -1,0 +1,104 @@
+//! `causeway perceive`: run the bottom-up phase (and optionally recognition of every object)
+//! on a simulated frame of a scene or on a captured cloud, print text or JSON.
+
+use crate::perception::{Perception, Scene, io, session};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Args)]
+pub struct PerceiveArgs {
+    /// Scene file (grid, camera, task); without --cloud its objects are simulated.
+    #[arg(required_unless_present = "scene")]
+    pub scene_file: Option<PathBuf>,
+    /// Perceive this PCD or PLY cloud instead of simulating.
+    #[arg(long, requires = "scene")]
+    pub cloud: Option<PathBuf>,
+    /// Scene giving the grid, camera and task for --cloud.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// Recognise every object (one perception query each).
+    #[arg(long)]
+    pub recognize: bool,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: Format,
+}
+
+pub fn run(args: PerceiveArgs) -> Result<(), String> {
+    let scene_path = args.scene.or(args.scene_file).ok_or("a scene file is required")?;
+    let (db, lib) = session::builtin();
+    let (scene, placed) = Scene::load(&scene_path, &db).map_err(|e| e.to_string())?;
+    let mut p = match &args.cloud {
+        Some(path) => {
+            let cloud = io::read_cloud(path).map_err(|e| e.to_string())?;
+            Perception::from_cloud(db, lib, &scene, &cloud, &path.display().to_string()).map_err(|e| e.to_string())?
+        }
+        None => Perception::simulate(db, lib, &scene, &placed, args.seed).map_err(|e| e.to_string())?.0,
+    };
+    if args.recognize {
+        let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
+        for n in names {
+            p.recognize(&n).map_err(|e| e.to_string())?;
+        }
+    }
+    let objects: Vec<_> = p
+        .objects
+        .iter()
+        .map(|o| {
+            let s = &o.segment;
+            let rec = p.recognised(&o.name);
+            json!({
+                "name": o.name,
+                "cell": s.cell.map(|c| c.to_string()),
+                "orientation": s.orientation.as_str(),
+                "points": s.points.len(),
+                "centroid": [s.centroid.x, s.centroid.y, s.centroid.z],
+                "extents": s.extents(),
+                "shape": rec.map(|r| p.db.models[r.model].name.clone()),
+                "confidence": rec.map(|r| r.confidence),
+            })
+        })
+        .collect();
+    match args.format {
+        Format::Json => {
+            let out = json!({ "objects": objects, "queries": p.queries(), "cache_hits": p.cache_hits(), "timings_ms": p.timings });
+            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+        }
+        Format::Text => {
+            println!("{:<6} {:<9} {:<8} {:>6}  {:<22} {:<10} conf", "name", "cell", "ori", "points", "extents (mm)", "shape");
+            for o in &objects {
+                let ext: Vec<String> = o["extents"].as_array().into_iter().flatten().map(|v| format!("{:.0}", v.as_f64().unwrap_or(0.0) * 1e3)).collect();
+                println!(
+                    "{:<6} {:<9} {:<8} {:>6}  {:<22} {:<10} {}",
+                    o["name"].as_str().unwrap_or(""),
+                    o["cell"].as_str().unwrap_or("off-grid"),
+                    o["orientation"].as_str().unwrap_or(""),
+                    o["points"],
+                    ext.join(" x "),
+                    o["shape"].as_str().unwrap_or("-"),
+                    o["confidence"].as_f64().map_or("-".into(), |c| format!("{c:.2}")),
+                );
+            }
+            let t = p.timings;
+            println!(
+                "queries {}  cache hits {}  ms: simulate {:.1} plane {:.1} cluster {:.1} features {:.1} recognize {:.1}",
+                p.queries(),
+                p.cache_hits(),
+                t.simulate,
+                t.plane,
+                t.cluster,
+                t.features,
+                t.recognize
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,110 @@
+//! The external predicates `unstackable_ext/4` and `reach_blocked_ext/6` over any source of
+//! shapes: a [`Perception`] session (names resolved by recognition, one query each) or the
+//! scene's [`GroundTruth`] (for the plan validator). The decision itself is `checks`; this
+//! module only resolves names, skips recognitions the geometry cannot need, and parses
+//! oracle arguments.
+
+use super::checks::{CheckParams, may_block, reach_blocked, unstackable};
+use super::error::{PerceptionError, Result};
+use super::geometry::{Cell, Grid, Orientation};
+use super::models::ModelDb;
+use super::scene::Placed;
+use super::session::Perception;
+use crate::oracle::{Oracle, OracleError, Value};
+
+/// Something that knows which model an object name stands for.
+pub trait ShapeSource {
+    fn db(&self) -> &ModelDb;
+    fn grid(&self) -> &Grid;
+    /// Index into `db().models`; may cost a perception query.
+    fn model_of(&mut self, name: &str) -> Result<usize>;
+
+    /// `unstackable_ext(Obj, Ori, Obj2, Ori2)`: Obj in Ori on Obj2 in Ori2 is unstable.
+    fn unstackable_ext(&mut self, obj: &str, ori: Orientation, obj2: &str, ori2: Orientation) -> Result<bool> {
+        let (a, b) = (self.model_of(obj)?, self.model_of(obj2)?);
+        let db = self.db();
+        Ok(unstackable(&db.models[a], ori, &db.models[b], ori2, &CheckParams::default()))
+    }
+
+    /// `reach_blocked_ext(Obj, Loc, Ori, Obj2, Loc2, Ori2)`: Obj at Loc in Ori blocks the
+    /// approach to Obj2 at Loc2 in Ori2. Objects that cannot reach the corridor whatever their
+    /// shape are answered without recognising anything.
+    fn reach_blocked_ext(&mut self, obj: &str, loc: Cell, ori: Orientation, obj2: &str, loc2: Cell, ori2: Orientation) -> Result<bool> {
+        let grid = *self.grid();
+        grid.check(loc)?;
+        grid.check(loc2)?;
+        let params = CheckParams::default();
+        if obj == obj2 || !may_block(&grid, loc, loc2, self.db().max_reach_radius(), &params) {
+            return Ok(false);
+        }
+        let (a, b) = (self.model_of(obj)?, self.model_of(obj2)?);
+        let db = self.db();
+        Ok(reach_blocked(&grid, &db.models[a], loc, ori, &db.models[b], loc2, ori2, &params))
+    }
+}
+
+impl ShapeSource for Perception {
+    fn db(&self) -> &ModelDb {
+        &self.db
+    }
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn model_of(&mut self, name: &str) -> Result<usize> {
+        Ok(self.recognize(name)?.model)
+    }
+}
+
+/// The scene's true shapes under the task's names (obj1… for the task objects, otherwise the
+/// scene's own object names).
+pub struct GroundTruth<'a> {
+    pub db: &'a ModelDb,
+    pub grid: Grid,
+    pub names: Vec<(String, usize)>,
+}
+
+impl<'a> GroundTruth<'a> {
+    pub fn new(db: &'a ModelDb, scene: &super::scene::Scene, placed: &[Placed]) -> GroundTruth<'a> {
+        let names = placed
+            .iter()
+            .map(|p| {
+                let task_name = scene.task.objects.iter().position(|n| n == &p.name).map_or_else(|| p.name.clone(), |k| format!("obj{}", k + 1));
+                (task_name, p.model)
+            })
+            .collect();
+        GroundTruth { db, grid: scene.grid, names }
+    }
+}
+
+impl ShapeSource for GroundTruth<'_> {
+    fn db(&self) -> &ModelDb {
+        self.db
+    }
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn model_of(&mut self, name: &str) -> Result<usize> {
+        self.names.iter().find(|(n, _)| n == name).map(|(_, m)| *m).ok_or_else(|| PerceptionError::invalid(format!("no object `{name}` in the scene")))
+    }
+}
+
+impl<T: ShapeSource> Oracle for T {
+    fn predicates(&self) -> Vec<(String, usize)> {
+        vec![("unstackable_ext".into(), 4), ("reach_blocked_ext".into(), 6)]
+    }
+
+    fn holds(&mut self, name: &str, args: &[Value]) -> std::result::Result<bool, OracleError> {
+        let id = |k: usize| match args.get(k) {
+            Some(Value::Id(s)) => Ok(s.as_str()),
+            other => Err(OracleError(format!("{name}: argument {} must be a name, got {other:?}", k + 1))),
+        };
+        let ori = |k: usize| id(k)?.parse::<Orientation>().map_err(|e| OracleError(format!("{name}: {e}")));
+        let cell = |k: usize| id(k)?.parse::<Cell>().map_err(|e| OracleError(format!("{name}: {e}")));
+        let answer = match (name, args.len()) {
+            ("unstackable_ext", 4) => self.unstackable_ext(id(0)?, ori(1)?, id(2)?, ori(3)?),
+            ("reach_blocked_ext", 6) => self.reach_blocked_ext(id(0)?, cell(1)?, ori(2)?, id(3)?, cell(4)?, ori(5)?),
+            _ => return Err(OracleError(format!("unknown external predicate {name}/{}", args.len()))),
+        };
+        answer.map_err(|e| OracleError(e.to_string()))
+    }
+}

@@ -1,0 +1,148 @@
+//! A perception session over one frame: the bottom-up results (names, cells, orientations),
+//! top-down recognition on request with a per-object cache, and the counters the experiments
+//! report (perception queries = distinct recognitions, cache hits). This is the API the
+//! planning side uses, directly or through the [`crate::oracle::Oracle`] implementation in
+//! `external`.
+
+use super::bottom_up::{BottomUpParams, Segment, associate, segment_cloud};
+use super::cloud::Cloud;
+use super::error::{PerceptionError, Result};
+use super::geometry::Grid;
+use super::models::ModelDb;
+use super::recognize::{Library, Recognition, RecognitionParams, describe};
+use super::scene::{Placed, Scene};
+use super::sensor::{SensorConfig, World, capture};
+use parry3d::math::{Pose, Vec3};
+use std::collections::HashMap;
+use std::sync::{Arc, OnceLock};
+use std::time::Instant;
+
+/// Wall-clock milliseconds per stage; `features` and `recognize` add up over recognitions.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+pub struct Timings {
+    pub simulate: f64,
+    pub plane: f64,
+    pub cluster: f64,
+    pub features: f64,
+    pub recognize: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct PerceivedObject {
+    pub name: String,
+    pub segment: Segment,
+}
+
+pub struct Perception {
+    pub db: Arc<ModelDb>,
+    library: Arc<Library>,
+    pub grid: Grid,
+    camera: Pose,
+    pub objects: Vec<PerceivedObject>,
+    cache: HashMap<String, Recognition>,
+    queries: usize,
+    cache_hits: usize,
+    pub timings: Timings,
+}
+
+/// The built-in model database and its reference library, built on first use.
+pub fn builtin() -> (Arc<ModelDb>, Arc<Library>) {
+    static SHARED: OnceLock<(Arc<ModelDb>, Arc<Library>)> = OnceLock::new();
+    SHARED
+        .get_or_init(|| {
+            let db = Arc::new(ModelDb::builtin());
+            let lib = Arc::new(Library::build(&db, RecognitionParams::default()));
+            (db, lib)
+        })
+        .clone()
+}
+
+impl Perception {
+    /// Perceive a cloud taken by the scene's camera; the scene supplies only the grid, the
+    /// camera calibration and the task's names and prior cells.
+    pub fn from_cloud(db: Arc<ModelDb>, library: Arc<Library>, scene: &Scene, cloud: &Cloud, source: &str) -> Result<Perception> {
+        cloud.check(source)?;
+        let camera = scene.camera();
+        if (camera.width, camera.height) != (cloud.width, cloud.height) && cloud.height != 1 {
+            return Err(PerceptionError::invalid(format!(
+                "{source}: cloud is {}x{} but the scene's camera is {}x{}",
+                cloud.width, cloud.height, camera.width, camera.height
+            )));
+        }
+        let pose = camera.pose();
+        let bu = segment_cloud(cloud, &pose, &scene.grid, &BottomUpParams::default()).map_err(|e| match e {
+            PerceptionError::Invalid(msg) => PerceptionError::invalid(format!("{source}: {msg}")),
+            other => other,
+        })?;
+        let names = associate(&bu.segments, &scene.task_priors(), &scene.grid);
+        let mut objects: Vec<PerceivedObject> = names.into_iter().zip(bu.segments).map(|(name, segment)| PerceivedObject { name, segment }).collect();
+        objects.sort_by(|a, b| natural(&a.name).cmp(&natural(&b.name)));
+        let timings = Timings { plane: bu.times.plane_ms, cluster: bu.times.cluster_ms, features: bu.times.features_ms, ..Timings::default() };
+        Ok(Perception { db, library, grid: scene.grid, camera: pose, objects, cache: HashMap::new(), queries: 0, cache_hits: 0, timings })
+    }
+
+    /// Simulate the scene's camera (seeded) and perceive the frame.
+    pub fn simulate(db: Arc<ModelDb>, library: Arc<Library>, scene: &Scene, placed: &[Placed], seed: u64) -> Result<(Perception, Cloud)> {
+        let t = Instant::now();
+        let cloud = simulate_frame(&db, scene, placed, seed);
+        let simulate = t.elapsed().as_secs_f64() * 1e3;
+        let mut p = Perception::from_cloud(db, library, scene, &cloud, &scene.name)?;
+        p.timings.simulate = simulate;
+        Ok((p, cloud))
+    }
+
+    pub fn object(&self, name: &str) -> Result<&PerceivedObject> {
+        self.objects.iter().find(|o| o.name == name).ok_or_else(|| {
+            let known: Vec<&str> = self.objects.iter().map(|o| o.name.as_str()).collect();
+            PerceptionError::invalid(format!("no perceived object `{name}` (perceived: {})", known.join(", ")))
+        })
+    }
+
+    /// Recognise one object's shape: one perception query the first time, a cache hit after.
+    pub fn recognize(&mut self, name: &str) -> Result<Recognition> {
+        if let Some(r) = self.cache.get(name) {
+            self.cache_hits += 1;
+            return Ok(r.clone());
+        }
+        let t0 = Instant::now();
+        let desc = describe(&self.object(name)?.segment, self.camera.translation, &self.library.params);
+        let t1 = Instant::now();
+        let r = self.library.recognize(&desc);
+        self.timings.features += (t1 - t0).as_secs_f64() * 1e3;
+        self.timings.recognize += t1.elapsed().as_secs_f64() * 1e3;
+        self.queries += 1;
+        self.cache.insert(name.to_owned(), r.clone());
+        Ok(r)
+    }
+
+    /// The recognition of an object if it has been asked for.
+    pub fn recognised(&self, name: &str) -> Option<&Recognition> {
+        self.cache.get(name)
+    }
+
+    pub fn queries(&self) -> usize {
+        self.queries
+    }
+
+    pub fn cache_hits(&self) -> usize {
+        self.cache_hits
+    }
+
+    pub fn camera_position(&self) -> Vec3 {
+        self.camera.translation
+    }
+}
+
+/// Render one seeded frame of a scene.
+pub fn simulate_frame(db: &ModelDb, scene: &Scene, placed: &[Placed], seed: u64) -> Cloud {
+    let config = SensorConfig { seed, ..SensorConfig::default() };
+    let (w, d) = scene.grid.size();
+    let world = World::new(db, placed, scene.table, Vec3::new(-w / 2.0, d / 2.0, 0.0), config.table_colour);
+    capture(&world, &scene.camera(), &config)
+}
+
+/// Sort key: obj1 < obj2 < obj10 < sco1.
+fn natural(name: &str) -> (String, u64) {
+    let digits = name.trim_start_matches(|c: char| !c.is_ascii_digit());
+    (name[..name.len() - digits.len()].to_owned(), digits.parse().unwrap_or(0))
+}
