@@ -124,6 +124,9 @@ pub fn grey(c: [u8; 3]) -> f32 {
     0.2989 * c[0] as f32 + 0.5870 * c[1] as f32 + 0.1140 * c[2] as f32
 }
 
+/// Text of the built-in `scenes/models.toml`.
+pub const BUILTIN: &str = include_str!("../../scenes/models.toml");
+
 /// The model database.
 #[derive(Clone, Debug)]
 pub struct ModelDb {
@@ -141,7 +144,7 @@ impl ModelDb {
 
     /// The database shipped with causeway, compiled in so that every run sees the same models.
     pub fn builtin() -> ModelDb {
-        Self::parse(include_str!("../../scenes/models.toml")).expect("scenes/models.toml is valid")
+        Self::parse(BUILTIN).expect("scenes/models.toml is valid")
     }
 
     fn parse(text: &str) -> std::result::Result<ModelDb, ParseError> {

@@ -27,7 +27,7 @@ pub struct RecognitionParams {
 
 impl Default for RecognitionParams {
     fn default() -> Self {
-        RecognitionParams { voxel: 0.003, normal_radius: 0.008, fpfh_radius: 0.016, extent_scale: 0.004, grey_scale: 12.0, fpfh_weight: 60.0 }
+        RecognitionParams { voxel: 0.004, normal_radius: 0.01, fpfh_radius: 0.014, extent_scale: 0.004, grey_scale: 12.0, fpfh_weight: 60.0 }
     }
 }
 
@@ -72,6 +72,14 @@ pub struct Recognition {
     pub confidence: f32,
 }
 
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CachedRef {
+    model: usize,
+    extents: [f32; 3],
+    grey: [f32; 2],
+    fpfh: Vec<f32>,
+}
+
 struct Reference {
     model: usize,
     desc: Descriptor,
@@ -85,7 +93,7 @@ pub struct Library {
 
 /// Where reference views are taken: cells spread over the default work area, so the
 /// references see the objects from the angles a scene shows them at.
-const VIEW_CELLS: [(u32, u32); 4] = [(0, 0), (4, 0), (2, 1), (1, 2)];
+const VIEW_CELLS: [(u32, u32); 2] = [(0, 0), (3, 2)];
 const VIEW_YAWS_DEG: [f32; 2] = [0.0, 25.0];
 
 impl Library {
@@ -111,7 +119,7 @@ impl Library {
                 let c = grid.centre(cell);
                 let placed = Placed { name: m.name.clone(), model, pose: m.pose(ori, yaw.to_radians(), [c.x, c.y], 0.0), cell, orientation: ori, on: None };
                 // A small table patch around the object is enough for the plane fit.
-                let world = World::new(db, &[placed], [0.3, 0.3], c, SensorConfig::default().table_colour);
+                let world = World::new(db, &[placed], [0.18, 0.18], c, SensorConfig::default().table_colour);
                 let cloud = capture(&world, &camera, &SensorConfig { seed, ..SensorConfig::default() });
                 let bu = segment_cloud(&cloud, &pose, &grid, &BottomUpParams::default()).ok()?;
                 let seg = bu.segments.iter().max_by_key(|s| s.points.len())?;
@@ -119,6 +127,32 @@ impl Library {
             })
             .collect();
         Library { refs, n_models: db.models.len(), params }
+    }
+
+    /// `build`, cached on disk under the temporary directory keyed by a hash of the model
+    /// database and the parameters, so later processes skip the rendering.
+    pub fn cached(db: &ModelDb, db_text: &str, params: RecognitionParams) -> Library {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        (db_text, format!("{params:?}{VIEW_CELLS:?}{VIEW_YAWS_DEG:?}"), env!("CARGO_PKG_VERSION")).hash(&mut h);
+        let path = std::env::temp_dir().join(format!("causeway-references-{:016x}.json", h.finish()));
+        let from_disk = std::fs::read(&path).ok().and_then(|b| serde_json::from_slice::<Vec<CachedRef>>(&b).ok());
+        if let Some(refs) = from_disk.filter(|r| !r.is_empty() && r.iter().all(|c| c.model < db.models.len() && c.fpfh.len() == 3 * BINS)) {
+            let refs = refs
+                .into_iter()
+                .map(|c| {
+                    let mut fpfh = [0.0; 3 * BINS];
+                    fpfh.copy_from_slice(&c.fpfh);
+                    Reference { model: c.model, desc: Descriptor { extents: c.extents, grey_mean: c.grey[0], grey_median: c.grey[1], fpfh } }
+                })
+                .collect();
+            return Library { refs, n_models: db.models.len(), params };
+        }
+        let lib = Library::build(db, params);
+        let cache: Vec<CachedRef> = lib.refs.iter().map(|r| CachedRef { model: r.model, extents: r.desc.extents, grey: [r.desc.grey_mean, r.desc.grey_median], fpfh: r.desc.fpfh.to_vec() }).collect();
+        // A failed write only costs the next process a rebuild.
+        let _ = serde_json::to_vec(&cache).map(|bytes| std::fs::write(&path, bytes));
+        lib
     }
 
     /// The best model for a descriptor and its confidence.
