@@ -1,6 +1,7 @@
 //! Command-line interface: argument parsing and dispatch. Each subcommand lives in its own
 //! module and only turns library results into text, JSON and exit codes.
 
+mod bench;
 mod perceive;
 
 use clap::{Parser, Subcommand};
@@ -17,12 +18,16 @@ struct Cli {
 enum Command {
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Benchmarks.
+    #[command(subcommand)]
+    Bench(bench::BenchTarget),
 }
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Perceive(args) => perceive::run(args),
+        Command::Bench(target) => bench::run(target),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

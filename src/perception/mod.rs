@@ -25,3 +25,4 @@ pub mod session;
 pub use external::{GroundTruth, ShapeSource};
 pub use session::{Perception, Timings};
 pub mod io;
+pub mod bench;
