@@ -1,12 +1,14 @@
 //! Command-line interface: argument parsing and dispatch. Each subcommand lives in its own
 //! module and only turns library results into text, JSON and exit codes.
 
+mod bench;
+mod perceive;
 mod solve;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
-/// The input was wrong (syntax, sorts, files): diagnostics are on stderr.
+/// The input was wrong (syntax, sorts, files, scenes): diagnostics are on stderr.
 pub const EXIT_INPUT: u8 = 1;
 /// The run hit `--timeout` before an answer; the output says UNKNOWN.
 pub const EXIT_TIMEOUT: u8 = 3;
@@ -26,12 +28,26 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Print the ASP program a description translates to.
     Translate(solve::TranslateArgs),
+    /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
+    Perceive(perceive::PerceiveArgs),
+    /// Benchmarks.
+    #[command(subcommand)]
+    Bench(bench::BenchTarget),
 }
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
-        Command::Solve(a) => solve::run_solve(a),
-        Command::Translate(a) => solve::run_translate(a),
+    let result = match cli.command {
+        Command::Solve(a) => return solve::run_solve(a),
+        Command::Translate(a) => return solve::run_translate(a),
+        Command::Perceive(args) => perceive::run(args),
+        Command::Bench(target) => bench::run(target),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(EXIT_INPUT)
+        }
     }
 }

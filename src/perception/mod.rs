@@ -1,3 +1,28 @@
 //! Perception: simulated RGB-D scenes of RoboCup@Work objects, segmentation, recognition and
 //! the geometric checks that answer the planner's external predicates. Must not depend on
 //! clingo or the C+ frontend; it is reached only through [`crate::oracle::Oracle`].
+
+pub mod error;
+pub mod geometry;
+pub mod models;
+pub mod scene;
+
+pub use error::{PerceptionError, Result};
+pub use geometry::{Cell, Grid, Orientation};
+pub use models::{Model, ModelDb};
+pub use scene::{Camera, Placed, Scene};
+pub mod cloud;
+pub mod sensor;
+pub use cloud::Cloud;
+pub mod features;
+pub mod segment;
+pub mod bottom_up;
+pub mod fpfh;
+pub mod recognize;
+pub mod checks;
+pub mod external;
+pub mod session;
+pub use external::{GroundTruth, ShapeSource};
+pub use session::{Perception, Timings};
+pub mod io;
+pub mod bench;
