@@ -54,7 +54,18 @@ pub fn translate(
     encoding: Encoding,
     diags: &mut Diagnostics,
 ) -> Program {
-    let mut t = Translator { desc, sources, encoding, diags, aux: 0, used_domains: BTreeSet::new(), var_doms: HashMap::new() };
+    let component = components(desc);
+    let mut t = Translator {
+        desc,
+        sources,
+        encoding,
+        diags,
+        aux: 0,
+        used_domains: BTreeSet::new(),
+        var_doms: HashMap::new(),
+        component,
+        head_component: None,
+    };
     t.run(query)
 }
 
@@ -68,6 +79,11 @@ struct Translator<'a> {
     /// Domains of the variables of the law (or query item) being compiled, including the
     /// fresh ones made for quantifiers and constants used as values.
     var_doms: HashMap<String, Domain>,
+    /// Strongly connected component of every constant in the graph "head depends on a
+    /// same-time condition": only conditions in the head's own component need `not not`.
+    component: Vec<usize>,
+    /// The component of the head of the law being compiled.
+    head_component: Option<usize>,
 }
 
 /// Where a rule is emitted and which time its state and action atoms carry.
@@ -100,7 +116,6 @@ enum Mode {
 struct Deref {
     var: String,
     c: ConstTerm,
-    dom: String,
     /// The time stamp of `(k: c)`, when the constant is read at another time.
     time: Option<Term>,
 }
@@ -320,17 +335,18 @@ impl Translator<'_> {
                 let _ = target_is_action;
                 let times = Times { state: "§-1".into(), horizon: "§".into() };
                 let mut out = Out { rules: Vec::new(), part: Part::Step };
-                let mut body = self.bindings(&law.vars);
+                let mut body = Vec::new();
                 let mut derefs = Vec::new();
                 let target_term = self.const_term(target, &mut derefs);
                 let amount_term = self.term(amount, &mut derefs);
                 for d in derefs {
-                    body.push(format!("sort({},{})", d.dom, d.var));
+                    self.var_doms.insert(d.var.clone(), self.desc.constants[d.c.id].domain);
                     body.push(self.atom(&d.c, &d.var, &times));
                 }
                 self.compile(action, true, Mode::Plain, &times, &mut body, &mut out);
                 self.compile(cond, true, Mode::Plain, &times, &mut body, &mut out);
                 self.conditions(&law.condition, &times, &mut body, &mut out);
+                let body = self.complete_law(&law.vars, body);
                 let vars: Vec<&str> = law.vars.iter().map(|(v, _)| v.as_str()).collect();
                 let id = self.aux_id();
                 let id_term = if vars.is_empty() { format!("law{id}") } else { format!("law{id}({})", vars.join(",")) };
@@ -407,13 +423,17 @@ impl Translator<'_> {
 
     fn causal(&mut self, law: &CheckedLaw, head: &Head, cond: &Formula, prior: Option<&Formula>, times: &Times, part: Part) -> String {
         let mut out = Out { rules: Vec::new(), part };
-        let mut body = self.bindings(&law.vars);
+        let mut body = Vec::new();
         let prev = Times { state: "§-1".into(), horizon: times.horizon.clone() };
         if let Some(p) = prior {
             self.compile(p, true, Mode::Plain, &prev, &mut body, &mut out);
         }
         let constraint = matches!(head, Head::False);
         let mode = if constraint { Mode::Plain } else { Mode::Condition };
+        self.head_component = match head {
+            Head::Atom(c, _) | Head::Default(c, _) => Some(self.component[c.id]),
+            Head::False => None,
+        };
         let head_text = match head {
             Head::False => String::new(),
             Head::Atom(c, v) | Head::Default(c, v) => {
@@ -421,9 +441,9 @@ impl Translator<'_> {
                 let ct = self.const_term(c, &mut derefs);
                 let vt = self.term(v, &mut derefs);
                 for d in derefs {
-                    body.push(format!("sort({},{})", d.dom, d.var));
+                    self.var_doms.insert(d.var.clone(), self.desc.constants[d.c.id].domain);
                     let a = self.atom(&d.c, &d.var, times);
-                    body.push(if mode == Mode::Condition { format!("not not {a}") } else { a });
+                    body.push(self.wrap(&a, mode, &[d.c.id]));
                 }
                 let constant = &self.desc.constants[c.id];
                 if !matches!(v, Term::Var(_)) && super::check::ground_value(v).is_none() {
@@ -436,6 +456,8 @@ impl Translator<'_> {
         };
         self.compile(cond, true, mode, times, &mut body, &mut out);
         self.conditions(&law.condition, times, &mut body, &mut out);
+        self.head_component = None;
+        let body = self.complete_law(&law.vars, body);
         let mut text = String::new();
         for r in out.rules {
             let _ = writeln!(text, "{r}");
@@ -452,9 +474,6 @@ impl Translator<'_> {
         }
     }
 
-    fn bindings(&mut self, vars: &[(String, Domain)]) -> Vec<String> {
-        vars.iter().map(|(v, d)| format!("sort({},{v})", self.domain(*d))).collect()
-    }
 
     fn aux_id(&mut self) -> usize {
         self.aux += 1;
@@ -476,10 +495,8 @@ impl Translator<'_> {
                 let mut out = Out { rules: Vec::new(), part };
                 let mut body = if part == Part::Check { vec!["query(§)".to_string()] } else { Vec::new() };
                 self.var_doms = item.vars.iter().cloned().collect();
-                let used = free_vars(conjunct);
-                let vars: Vec<(String, Domain)> = item.vars.iter().filter(|(v, _)| used.contains(v)).cloned().collect();
-                body.extend(self.bindings(&vars));
                 self.compile(conjunct, false, Mode::Plain, &times, &mut body, &mut out);
+                let body = self.complete(body);
                 let target = if part == Part::Base { &mut *base } else { &mut *check };
                 if part == Part::Base {
                     let _ = writeln!(target, "% query {} at {}", q.label, self.sources.locate(item.span));
@@ -535,26 +552,26 @@ impl Translator<'_> {
                 };
                 let a = self.aux_atom(f, times, out.part);
                 for x in xs {
-                    let mut b = self.bindings_for(f);
+                    let mut b = Vec::new();
                     self.compile(x, !neg, Mode::Plain, times, &mut b, out);
+                    let b = self.complete_for(f, b);
                     out.rules.push(format!("{a} :- {}.", b.join(", ")));
                 }
-                body.push(wrap(&a, mode));
+                body.push(self.wrap(&a, mode, &constants_of(f)));
             }
             Formula::Quant { forall, vars, body: inner } => {
                 let renamed = self.rename(vars, inner);
                 let (vars, inner) = (&renamed.0, &renamed.1);
                 if *forall != positive {
                     // ∃ (positively) or ¬∀ = ∃¬: the variables become local to the rule body.
-                    body.extend(self.bindings(vars));
                     self.compile(inner, positive, mode, times, body, out);
                 } else {
                     // ∀ = ¬∃¬, or ¬∃: an auxiliary atom for the existential, negated.
                     let ex = Formula::Quant { forall: false, vars: vars.clone(), body: Box::new(inner.clone()) };
                     let a = self.aux_atom(&ex, times, out.part);
-                    let mut b = self.bindings_for(&ex);
-                    b.extend(self.bindings(vars));
+                    let mut b = Vec::new();
                     self.compile(inner, !*forall, Mode::Plain, times, &mut b, out);
+                    let b = self.complete_for(&ex, b);
                     out.rules.push(format!("{a} :- {}.", b.join(", ")));
                     body.push(format!("not {a}"));
                 }
@@ -569,10 +586,12 @@ impl Translator<'_> {
                     return self.compile(&ex, positive, mode, times, body, out);
                 }
                 if positive {
-                    body.push(wrap(&self.atom_text(constant, &ct, &vt, times), mode));
+                    let a = self.atom_text(constant, &ct, &vt, times);
+                    body.push(self.wrap(&a, mode, &[c.id]));
                 } else if constant.boolean && (vt == "true" || vt == "false") {
                     let flipped = if vt == "true" { "false" } else { "true" };
-                    body.push(wrap(&self.atom_text(constant, &ct, flipped, times), mode));
+                    let a = self.atom_text(constant, &ct, flipped, times);
+                    body.push(self.wrap(&a, mode, &[c.id]));
                 } else {
                     body.push(format!("not {}", self.atom_text(constant, &ct, &vt, times)));
                 }
@@ -581,11 +600,14 @@ impl Translator<'_> {
                 let constant = &self.desc.constants[*proxy];
                 let mut d = Vec::new();
                 let vt = self.term_at(value, &mut d, times);
+                // The variable may stand for any constant of its kind, the head's included.
+                let keep = Mode::Condition == mode && self.head_component.is_some();
+                let w = |a: String| if keep { format!("not not {a}") } else { a };
                 if positive {
-                    body.push(wrap(&self.atom_text(constant, var, &vt, times), mode));
+                    body.push(w(self.atom_text(constant, var, &vt, times)));
                 } else if vt == "true" || vt == "false" {
                     let flipped = if vt == "true" { "false" } else { "true" };
-                    body.push(wrap(&self.atom_text(constant, var, flipped, times), mode));
+                    body.push(w(self.atom_text(constant, var, flipped, times)));
                 } else {
                     body.push(format!("not {}", self.atom_text(constant, var, &vt, times)));
                 }
@@ -675,12 +697,64 @@ impl Translator<'_> {
         if args.is_empty() { format!("aux{id}") } else { format!("aux{id}({})", args.join(",")) }
     }
 
-    /// Sort literals for the free variables of an auxiliary atom's definition.
-    fn bindings_for(&mut self, f: &Formula) -> Vec<String> {
-        let mut doms = self.var_doms.clone();
+    /// `not not A` where the condition `A` could depend on the head in the same state
+    /// (same component), plain `A` otherwise: without a loop through the head the two are
+    /// equivalent, and a plain atom lets the grounder join on it instead of enumerating sorts.
+    fn wrap(&self, atom: &str, mode: Mode, constants: &[ConstId]) -> String {
+        let looped = self.head_component.is_some_and(|h| constants.iter().any(|&c| self.component[c] == h));
+        if mode == Mode::Condition && looped { format!("not not {atom}") } else { atom.to_string() }
+    }
+
+    /// Add the sort literals of a rule body's variables. They also restrict: a variable of
+    /// sort `disk` in `o(move(D),L,t)` must not take the value `none` that the atom allows.
+    /// Only the variables standing for a constant's value (`D'n`) range over exactly the values
+    /// of their atom and need none when that atom binds them.
+    fn complete(&mut self, mut body: Vec<String>) -> Vec<String> {
+        let mut bound = BTreeSet::new();
+        let mut all = BTreeSet::new();
+        for lit in &body {
+            scan_vars(lit, binds(lit), &mut bound, &mut all);
+        }
+        for v in all.iter().filter(|v| !(v.starts_with("D'") && bound.contains(*v))) {
+            if let Some(d) = self.var_doms.get(v).copied() {
+                body.push(format!("sort({},{v})", self.domain(d)));
+            }
+        }
+        body
+    }
+
+    /// `complete` for a law: variables that occur only in the head range over their sorts.
+    fn complete_law(&mut self, vars: &[(String, Domain)], body: Vec<String>) -> Vec<String> {
+        let mut body = self.complete(body);
+        for (v, d) in vars {
+            if !body.iter().any(|l| mentions_var(l, v)) {
+                body.push(format!("sort({},{v})", self.domain(*d)));
+            }
+        }
+        body
+    }
+
+    /// `complete` for the definition of an auxiliary atom for `f`: its head variables (the
+    /// free variables of `f`) must be bound as well.
+    fn complete_for(&mut self, f: &Formula, mut body: Vec<String>) -> Vec<String> {
+        let mut doms = HashMap::new();
         var_domains(f, &mut doms, self.desc);
-        let vars: Vec<(String, Domain)> = free_vars(f).into_iter().filter_map(|v| doms.get(&v).map(|d| (v, *d))).collect();
-        self.bindings(&vars)
+        for (v, d) in doms {
+            self.var_doms.entry(v).or_insert(d);
+        }
+        let mut bound = BTreeSet::new();
+        let mut all = BTreeSet::new();
+        for lit in &body {
+            scan_vars(lit, binds(lit), &mut bound, &mut all);
+        }
+        for v in free_vars(f) {
+            if !bound.contains(&v) && !all.contains(&v) {
+                if let Some(d) = self.var_doms.get(&v).copied() {
+                    body.push(format!("sort({},{v})", self.domain(d)));
+                }
+            }
+        }
+        self.complete(body)
     }
 
     // ------------------------------------------------------------------ atoms and terms
@@ -743,8 +817,7 @@ impl Translator<'_> {
             Term::Maxstep => times.horizon.clone(),
             Term::Const(c) => {
                 let var = format!("D'{}", self.aux_id());
-                let dom = self.domain(self.desc.constants[c.id].domain);
-                derefs.push(Deref { var: var.clone(), c: (**c).clone(), dom, time: None });
+                derefs.push(Deref { var: var.clone(), c: (**c).clone(), time: None });
                 var
             }
             Term::At(time, inner) => {
@@ -771,11 +844,121 @@ enum Placement {
     Action,
 }
 
-fn wrap(atom: &str, mode: Mode) -> String {
-    match mode {
-        Mode::Condition => format!("not not {atom}"),
-        Mode::Plain => atom.to_string(),
+/// A body literal binds its variables if it is a positive atom (no `not`, no comparison,
+/// no external call).
+fn binds(lit: &str) -> bool {
+    !(lit.starts_with("not ") || lit.starts_with('#') || lit.starts_with('@') || lit.contains(' '))
+}
+
+/// Collect the variables of a literal into `all`, and into `bound` those that stand directly
+/// as an argument (not inside arithmetic) of a binding literal.
+fn scan_vars(lit: &str, binding: bool, bound: &mut BTreeSet<String>, all: &mut BTreeSet<String>) {
+    let b = lit.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        let c = b[i];
+        let starts = (c.is_ascii_uppercase() || c == b'_') && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_' || b[i - 1] == b'\''));
+        if starts {
+            let mut j = i + 1;
+            while j < b.len() && (b[j].is_ascii_alphanumeric() || b[j] == b'_' || b[j] == b'\'') {
+                j += 1;
+            }
+            let name = &lit[i..j];
+            if name != "_" {
+                all.insert(name.to_string());
+                let before = if i > 0 { b[i - 1] } else { b' ' };
+                let after = b.get(j).copied().unwrap_or(b' ');
+                if binding && matches!(before, b'(' | b',') && matches!(after, b',' | b')') {
+                    bound.insert(name.to_string());
+                }
+            }
+            i = j;
+        } else {
+            i += 1;
+        }
     }
+}
+
+fn mentions_var(lit: &str, v: &str) -> bool {
+    let mut all = BTreeSet::new();
+    scan_vars(lit, false, &mut BTreeSet::new(), &mut all);
+    all.contains(v)
+}
+
+fn constants_of(f: &Formula) -> Vec<ConstId> {
+    let mut out = Vec::new();
+    super::check::visit_atoms(f, &mut |c| out.push(c));
+    out
+}
+
+/// Components of the same-state dependency graph: an edge from a law's head constant to each
+/// constant of its `if` part (its `after` part is at an earlier state and cannot close a loop).
+fn components(desc: &Description) -> Vec<usize> {
+    let n = desc.constants.len();
+    let mut edges = vec![Vec::new(); n];
+    for law in &desc.laws {
+        let (head, cond) = match &law.body {
+            LawBody::Causal { head: Head::Atom(c, v) | Head::Default(c, v), cond, .. } => {
+                let mut deps = constants_of(cond);
+                deps.extend(constants_of(&Formula::Atom(c.clone(), v.clone())).into_iter().skip(1));
+                (c.id, deps)
+            }
+            _ => continue,
+        };
+        edges[head].extend(cond);
+    }
+    // Kind variables (`A :: exogenousAction`) may be any constant of a kind: join each kind.
+    tarjan(&edges)
+}
+
+/// Tarjan's strongly connected components; returns a component id per node.
+fn tarjan(edges: &[Vec<usize>]) -> Vec<usize> {
+    struct S<'a> {
+        edges: &'a [Vec<usize>],
+        index: Vec<Option<usize>>,
+        low: Vec<usize>,
+        on: Vec<bool>,
+        stack: Vec<usize>,
+        comp: Vec<usize>,
+        next: usize,
+        ncomp: usize,
+    }
+    fn visit(s: &mut S, v: usize) {
+        s.index[v] = Some(s.next);
+        s.low[v] = s.next;
+        s.next += 1;
+        s.stack.push(v);
+        s.on[v] = true;
+        for i in 0..s.edges[v].len() {
+            let w = s.edges[v][i];
+            match s.index[w] {
+                None => {
+                    visit(s, w);
+                    s.low[v] = s.low[v].min(s.low[w]);
+                }
+                Some(iw) if s.on[w] => s.low[v] = s.low[v].min(iw),
+                _ => {}
+            }
+        }
+        if Some(s.low[v]) == s.index[v] {
+            while let Some(w) = s.stack.pop() {
+                s.on[w] = false;
+                s.comp[w] = s.ncomp;
+                if w == v {
+                    break;
+                }
+            }
+            s.ncomp += 1;
+        }
+    }
+    let n = edges.len();
+    let mut s = S { edges, index: vec![None; n], low: vec![0; n], on: vec![false; n], stack: Vec::new(), comp: vec![0; n], next: 0, ncomp: 0 };
+    for v in 0..n {
+        if s.index[v].is_none() {
+            visit(&mut s, v);
+        }
+    }
+    s.comp
 }
 
 fn cmp_text(c: Cmp) -> &'static str {
