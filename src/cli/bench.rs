@@ -8,6 +8,8 @@ use clap::{Args, Subcommand};
 pub enum BenchTarget {
     /// Random scenes: cell/orientation accuracy, recognition accuracy and confusion, stage times.
     Perception(PerceptionBench),
+    /// The C+ performance instances, beside the peer's times.
+    Cplus(super::bench_cplus::CplusBench),
 }
 
 #[derive(Args)]
@@ -21,7 +23,10 @@ pub struct PerceptionBench {
 }
 
 pub fn run(target: BenchTarget) -> Result<(), String> {
-    let BenchTarget::Perception(args) = target;
+    let args = match target {
+        BenchTarget::Perception(a) => a,
+        BenchTarget::Cplus(a) => return super::bench_cplus::run(a),
+    };
     let r = bench::run(args.scenes, args.seed).map_err(|e| e.to_string())?;
     match args.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&r).map_err(|e| e.to_string())?),

@@ -2,6 +2,7 @@
 //! module and only turns library results into text, JSON and exit codes.
 
 mod bench;
+mod bench_cplus;
 mod perceive;
 mod solve;
 

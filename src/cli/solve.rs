@@ -5,7 +5,7 @@ use crate::cplus::check::CheckOptions;
 use crate::cplus::desc::{Description, MaxStep, Query};
 use crate::cplus::read::read_description;
 use crate::cplus::translate::{Encoding, Program, translate};
-use crate::diag::{Diagnostics, SourceMap};
+use crate::diag::Diagnostics;
 use crate::solve::{Answer, Outcome, SolveOptions, solve};
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -82,7 +82,6 @@ pub struct TranslateArgs {
 /// A description read and translated for one query, or the exit code of the failure.
 pub struct Prepared {
     pub desc: Description,
-    pub sources: SourceMap,
     pub query: Option<Query>,
     pub program: Program,
     pub translate_s: f64,
@@ -106,7 +105,7 @@ pub fn prepare(input: &InputArgs, check: &CheckOptions, need_query: bool) -> Res
         eprintln!("causeway: {n} error{} in the input", if n == 1 { "" } else { "s" });
         return Err(ExitCode::from(EXIT_INPUT));
     }
-    Ok(Prepared { desc, sources, query, program, translate_s: t0.elapsed().as_secs_f64() })
+    Ok(Prepared { desc, query, program, translate_s: t0.elapsed().as_secs_f64() })
 }
 
 fn pick_query(desc: &Description, label: Option<&str>, diags: &mut Diagnostics) -> Option<Query> {

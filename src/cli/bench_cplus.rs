@@ -1,0 +1,169 @@
+//! `causeway bench cplus`: the C+ performance instances, timed side by side with the peer.
+//!
+//! Each run is a separate `causeway solve` process (as a user would run it), so the wall time
+//! includes start-up, reading, translation and output, and peak memory is that process's own.
+//! The time clingo itself spends (grounding + solving, from the run's statistics) is shown
+//! beside it, so the overhead of our pipeline is visible.
+
+use crate::cli::solve::Format;
+use clap::Args;
+use serde::Deserialize;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct CplusBench {
+    /// Folder with the instances and their expected.json (and the peer's times in README.md).
+    #[arg(long, default_value = "../shared/cplus-examples/benchmarks")]
+    pub suite: PathBuf,
+    /// Runs per instance; the median is reported.
+    #[arg(long, default_value_t = 3)]
+    pub runs: usize,
+    /// Only instances whose file name contains this.
+    #[arg(long)]
+    pub only: Option<String>,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+#[derive(Deserialize)]
+struct Entry {
+    files: Vec<String>,
+    query: String,
+    result: String,
+    maxstep: Option<u32>,
+}
+
+struct Run {
+    wall_s: f64,
+    clingo_s: f64,
+    peak_mb: f64,
+    result: String,
+    maxstep: Option<u32>,
+}
+
+pub fn run(args: CplusBench) -> Result<(), String> {
+    let expected = args.suite.join("expected.json");
+    let text = std::fs::read_to_string(&expected).map_err(|e| format!("{}: {e}", expected.display()))?;
+    let entries: Vec<Entry> = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", expected.display()))?;
+    let peer = peer_times(&args.suite.join("README.md"));
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    for e in entries {
+        let name = instance_name(&e.files[0]);
+        if args.only.as_ref().is_some_and(|o| !name.contains(o.as_str())) {
+            continue;
+        }
+        let mut runs = Vec::new();
+        for _ in 0..args.runs.max(1) {
+            runs.push(run_once(&exe, &args.suite, &e)?);
+        }
+        let ok = runs.iter().all(|r| r.result == e.result && (e.maxstep.is_none() || r.maxstep == e.maxstep));
+        let wall = median(runs.iter().map(|r| r.wall_s).collect());
+        let clingo = median(runs.iter().map(|r| r.clingo_s).collect());
+        let peak = runs.iter().map(|r| r.peak_mb).fold(0.0, f64::max);
+        let peer_s = peer.iter().find(|(n, _)| *n == name).map(|(_, t)| *t);
+        rows.push(json!({
+            "instance": name, "ok": ok, "maxstep": runs[0].maxstep,
+            "ours_s": wall, "peer_s": peer_s, "ratio": peer_s.map(|p| wall / p),
+            "peak_mb": peak, "clingo_s": clingo, "overhead": wall / clingo.max(1e-9),
+        }));
+    }
+    match args.format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?),
+        Format::Text => print_table(&rows, args.runs),
+    }
+    if rows.iter().all(|r| r["ok"] == true) { Ok(()) } else { Err("some instances gave a wrong answer".into()) }
+}
+
+fn print_table(rows: &[serde_json::Value], runs: usize) {
+    println!("median of {runs} runs, first plan; peer = Cplus2ASP v3.1 (incremental) from the suite's README");
+    println!("| instance | length | ours (s) | peer (s) | ours/peer | peak MB | clingo (s) | ours/clingo |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let f = |k: &str| r[k].as_f64().map_or("–".to_string(), |v| format!("{v:.2}"));
+        println!(
+            "| {}{} | {} | {} | {} | {} | {:.0} | {} | {} |",
+            r["instance"].as_str().unwrap_or(""),
+            if r["ok"] == true { "" } else { " (WRONG ANSWER)" },
+            r["maxstep"],
+            f("ours_s"),
+            f("peer_s"),
+            f("ratio"),
+            r["peak_mb"].as_f64().unwrap_or(0.0),
+            f("clingo_s"),
+            f("overhead"),
+        );
+    }
+}
+
+fn run_once(exe: &Path, suite: &Path, e: &Entry) -> Result<Run, String> {
+    let mut cmd = Command::new(exe);
+    cmd.arg("solve").args(e.files.iter().map(|f| suite.join(f))).args(["--query", &e.query, "--format", "json"]);
+    cmd.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::null());
+    let start = Instant::now();
+    let child = cmd.spawn().map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
+    let (status, peak_kb) = wait_with_rusage(child.id());
+    let wall_s = start.elapsed().as_secs_f64();
+    let mut out = String::new();
+    if let Some(mut s) = child.stdout {
+        use std::io::Read;
+        let _ = s.read_to_string(&mut out);
+    }
+    if status != 0 {
+        return Err(format!("{}: causeway solve exited with {status}", e.files[0]));
+    }
+    let v: serde_json::Value = serde_json::from_str(&out).map_err(|err| format!("{}: unreadable output: {err}", e.files[0]))?;
+    let stat = |k: &str| v["stats"][k].as_f64().unwrap_or(0.0);
+    Ok(Run {
+        wall_s,
+        clingo_s: stat("ground_s") + stat("solve_s"),
+        peak_mb: peak_kb as f64 / 1024.0,
+        result: v["result"].as_str().unwrap_or("").to_string(),
+        maxstep: v["maxstep"].as_u64().map(|m| m as u32),
+    })
+}
+
+/// Wait for a child and return its exit status and peak resident memory in KiB.
+fn wait_with_rusage(pid: u32) -> (i32, i64) {
+    let mut status = 0;
+    // SAFETY: an all-zero rusage is a valid value for wait4 to overwrite.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: pid is our own child, not yet waited for; both pointers are valid.
+    let r = unsafe { libc::wait4(pid as libc::pid_t, &mut status, 0, &mut usage) };
+    if r < 0 {
+        return (-1, 0);
+    }
+    let code = if libc::WIFEXITED(status) { libc::WEXITSTATUS(status) } else { -1 };
+    (code, usage.ru_maxrss)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+/// `blocks-bench-15/bw-15-benchmark.cp` → `bw-15`, the name the peer's table uses.
+fn instance_name(file: &str) -> String {
+    let stem = Path::new(file).file_stem().and_then(|s| s.to_str()).unwrap_or(file);
+    stem.trim_end_matches("-benchmark").to_string()
+}
+
+/// The peer's times from a line like `bw-15 0.43 s · bw-20 2.36 s · …` in the suite's README.
+fn peer_times(readme: &Path) -> Vec<(String, f64)> {
+    let Ok(text) = std::fs::read_to_string(readme) else { return Vec::new() };
+    let Some(start) = text.find("Cplus2ASP v3.1 on a 2-core machine") else { return Vec::new() };
+    let section: String = text[start..].lines().skip(1).take_while(|l| !l.starts_with('#')).collect::<Vec<_>>().join(" ");
+    let words: Vec<&str> = section.split_whitespace().collect();
+    let mut out = Vec::new();
+    for w in words.windows(3) {
+        if w[2].starts_with('s') && w[2].len() <= 2 {
+            if let Ok(t) = w[1].parse::<f64>() {
+                out.push((w[0].to_string(), t));
+            }
+        }
+    }
+    out
+}
