@@ -65,6 +65,7 @@ pub fn translate(
         var_doms: HashMap::new(),
         component,
         head_component: None,
+        timeless: Vec::new(),
     };
     t.run(query)
 }
@@ -84,6 +85,9 @@ struct Translator<'a> {
     component: Vec<usize>,
     /// The component of the head of the law being compiled.
     head_component: Option<usize>,
+    /// Definitions of auxiliary atoms for formulas about rigid constants and arithmetic
+    /// only: they hold at every step, so they are defined once, in `base`, without a time.
+    timeless: Vec<String>,
 }
 
 /// Where a rule is emitted and which time its state and action atoms carry.
@@ -145,6 +149,12 @@ impl Translator<'_> {
         let _ = writeln!(check, "#external query(§).");
         if let Some(q) = query {
             self.query(q, &mut base, &mut check);
+        }
+        if !self.timeless.is_empty() {
+            let _ = writeln!(base, "% auxiliary atoms of rigid and arithmetic conditions");
+            for r in std::mem::take(&mut self.timeless) {
+                let _ = writeln!(base, "{r}");
+            }
         }
         // Sort facts last: only the domains the rules use need their `none` variants.
         let mut sorts = String::from("% sorts\n");
@@ -550,12 +560,14 @@ impl Translator<'_> {
                     Formula::Or(xs) => (xs, false),
                     _ => unreachable!(),
                 };
-                let a = self.aux_atom(f, times, out.part);
+                let timeless = self.is_timeless(f);
+                let a = self.aux_atom(f, timeless, out.part);
                 for x in xs {
                     let mut b = Vec::new();
                     self.compile(x, !neg, Mode::Plain, times, &mut b, out);
                     let b = self.complete_for(f, b);
-                    out.rules.push(format!("{a} :- {}.", b.join(", ")));
+                    let rule = format!("{a} :- {}.", b.join(", "));
+                    if timeless { self.timeless.push(rule) } else { out.rules.push(rule) }
                 }
                 body.push(self.wrap(&a, mode, &constants_of(f)));
             }
@@ -568,11 +580,13 @@ impl Translator<'_> {
                 } else {
                     // ∀ = ¬∃¬, or ¬∃: an auxiliary atom for the existential, negated.
                     let ex = Formula::Quant { forall: false, vars: vars.clone(), body: Box::new(inner.clone()) };
-                    let a = self.aux_atom(&ex, times, out.part);
+                    let timeless = self.is_timeless(&ex);
+                    let a = self.aux_atom(&ex, timeless, out.part);
                     let mut b = Vec::new();
                     self.compile(inner, !*forall, Mode::Plain, times, &mut b, out);
                     let b = self.complete_for(&ex, b);
-                    out.rules.push(format!("{a} :- {}.", b.join(", ")));
+                    let rule = format!("{a} :- {}.", b.join(", "));
+                    if timeless { self.timeless.push(rule) } else { out.rules.push(rule) }
                     body.push(format!("not {a}"));
                 }
             }
@@ -686,15 +700,24 @@ impl Translator<'_> {
         (out, rename_formula(body, &map))
     }
 
-    fn aux_atom(&mut self, f: &Formula, times: &Times, part: Part) -> String {
+    /// An auxiliary atom over the free variables of `f`, and the step when its definition
+    /// depends on the state (atoms defined in `step(t)` must be new at every step).
+    fn aux_atom(&mut self, f: &Formula, timeless: bool, part: Part) -> String {
         let id = self.aux_id();
         let mut args: Vec<String> = free_vars(f).into_iter().collect();
-        if part != Part::Base {
+        if part != Part::Base && !timeless {
             args.push("§".into());
-        } else {
-            let _ = times;
         }
         if args.is_empty() { format!("aux{id}") } else { format!("aux{id}({})", args.join(",")) }
+    }
+
+    /// True when `f` mentions no fluent or action and no horizon: its truth is the same at
+    /// every step.
+    fn is_timeless(&self, f: &Formula) -> bool {
+        let mut timed = false;
+        super::check::visit_atoms(f, &mut |c| timed |= !self.desc.constants[c].is_rigid());
+        walk(f, &mut |g| timed |= matches!(g, Formula::At(..)));
+        !timed && !mentions_maxstep(f)
     }
 
     /// `not not A` where the condition `A` could depend on the head in the same state
@@ -720,6 +743,8 @@ impl Translator<'_> {
                 body.push(format!("sort({},{v})", self.domain(d)));
             }
         }
+        let mut seen = BTreeSet::new();
+        body.retain(|l| seen.insert(l.clone()));
         body
     }
 
@@ -1001,10 +1026,25 @@ fn only_at_zero_fluents(f: &Formula, desc: &Description) -> bool {
 }
 
 fn mentions_maxstep(f: &Formula) -> bool {
+    fn term(t: &Term) -> bool {
+        match t {
+            Term::Maxstep => true,
+            Term::Obj(_, a) => a.iter().any(term),
+            Term::Const(c) => c.args.iter().any(term),
+            Term::Arith(_, a, b) | Term::At(a, b) => term(a) || term(b),
+            Term::Neg(a) | Term::Abs(a) => term(a),
+            _ => false,
+        }
+    }
     let mut found = false;
     walk(f, &mut |g| {
-        if let Formula::Cmp(_, a, b) = g {
-            found |= *a == Term::Maxstep || *b == Term::Maxstep;
+        found |= match g {
+            Formula::Cmp(_, a, b) => term(a) || term(b),
+            Formula::Atom(c, v) => c.args.iter().any(term) || term(v),
+            Formula::VarAtom { value, .. } => term(value),
+            Formula::Pred { args, .. } => args.iter().any(term),
+            Formula::InSort(t, _) => term(t),
+            _ => false,
         }
     });
     found
