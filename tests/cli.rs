@@ -1,0 +1,81 @@
+//! The command line as users and tools see it: the JSON keys tools depend on, exit codes,
+//! timeouts that end cleanly, and translations that name their laws.
+
+use std::process::Command;
+
+fn causeway(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .expect("run causeway");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+#[test]
+fn json_answer_has_the_documented_keys() {
+    let (code, out, err) = causeway(&["solve", "encodings/blocks.cp", "--models", "0", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    for k in ["query", "result", "maxstep", "tried", "model_count", "exhausted", "models", "stats"] {
+        assert!(v.get(k).is_some(), "missing key {k} in {out}");
+    }
+    for k in ["translate_s", "ground_s", "solve_s", "total_s", "atoms", "rules", "choices", "conflicts"] {
+        assert!(v["stats"].get(k).is_some(), "missing stats key {k}");
+    }
+    assert_eq!(v["result"], "SATISFIABLE");
+    assert_eq!(v["maxstep"], 4);
+    assert_eq!(v["tried"], serde_json::json!([0, 1, 2, 3, 4]));
+    assert_eq!(v["model_count"], 1);
+    assert_eq!(v["exhausted"], true);
+    assert_eq!(v["models"][0]["states"].as_array().unwrap().len(), 5);
+    assert_eq!(v["models"][0]["actions"][0], serde_json::json!(["move(d,table)"]));
+}
+
+#[test]
+fn text_answer_lists_failed_lengths_like_ccalc() {
+    let (code, out, _) = causeway(&["solve", "encodings/blocks.cp"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("No solution with maxstep 3."), "{out}");
+    assert!(out.contains("ACTIONS:  move(d,table)"), "{out}");
+    assert!(out.contains("0:  loc(a)=table  loc(b)=a  loc(c)=b  loc(d)=c"), "{out}");
+}
+
+#[test]
+fn exact_maxstep_means_exactly_that_many_steps() {
+    let (code, out, _) = causeway(&["solve", "encodings/blocks.cp", "--maxstep", "3", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["result"], "UNSATISFIABLE");
+    assert_eq!(v["tried"], serde_json::json!([3]));
+    let (_, out, _) = causeway(&["solve", "encodings/blocks.cp", "--maxstep", "6", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["maxstep"], 6);
+}
+
+#[test]
+fn timeout_ends_cleanly_with_unknown() {
+    let (code, out, _) = causeway(&["solve", "tests/data/unreachable.cp", "--timeout", "1", "--format", "json"]);
+    assert_eq!(code, 3, "a timeout has its own exit code");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("the JSON answer is still printed");
+    assert_eq!(v["result"], "UNKNOWN");
+    assert!(v["tried"].as_array().unwrap().len() > 3);
+}
+
+#[test]
+fn translation_names_the_law_of_each_rule() {
+    let (code, out, _) = causeway(&["translate", "encodings/blocks.cp"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("#program base.") && out.contains("#program step(t).") && out.contains("#program check(t)."));
+    assert!(out.contains("% encodings/blocks.cp:20:1: move(B, L) causes loc(B)=L."), "{out}");
+}
+
+#[test]
+fn bad_input_is_located_and_exits_1() {
+    let (code, _, err) = causeway(&["solve", "tests/data/missing-file.cp"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("missing-file.cp"), "{err}");
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--query", "9"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("no query with label 9"), "{err}");
+}
