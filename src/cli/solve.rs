@@ -170,6 +170,9 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         timeout: args.timeout.map(Duration::from_secs_f64),
         solver_args,
     };
+    if let Some(limit) = opts.timeout {
+        watchdog(limit, start, query.label.clone(), args.format);
+    }
     let mut answer = match solve(&p.desc, &p.program, &opts, None) {
         Ok(a) => a,
         Err(e) => {
@@ -179,11 +182,43 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     };
     answer.stats.translate_s = p.translate_s;
     answer.stats.total_s = start.elapsed().as_secs_f64();
+    let _printing = PRINTED.lock().map(|mut done| *done = true);
     match args.format {
         Format::Json => println!("{}", answer_json(&query.label, &answer)),
         Format::Text => print_text(&query.label, &answer, args.stats),
     }
     if answer.outcome == Outcome::Unknown { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
+}
+
+/// Set once an answer is being printed, so the watchdog and the answer never both print.
+static PRINTED: std::sync::Mutex<bool> = std::sync::Mutex::new(false);
+
+/// Grounding cannot be interrupted from inside clingo: if the run is still busy a little after
+/// its time limit, print the UNKNOWN answer and end the process with the timeout code.
+fn watchdog(limit: Duration, start: Instant, label: String, format: Format) {
+    let grace = Duration::from_millis(500).max(limit / 10);
+    std::thread::spawn(move || {
+        std::thread::sleep((start + limit + grace).saturating_duration_since(Instant::now()));
+        let Ok(done) = PRINTED.lock() else { return };
+        if *done {
+            return;
+        }
+        let answer = Answer {
+            outcome: Outcome::Unknown,
+            maxstep: None,
+            tried: Vec::new(),
+            models: Vec::new(),
+            exhausted: false,
+            stats: crate::solve::Stats { total_s: start.elapsed().as_secs_f64(), ..Default::default() },
+        };
+        match format {
+            Format::Json => println!("{}", answer_json(&label, &answer)),
+            Format::Text => print_text(&label, &answer, false),
+        }
+        use std::io::Write;
+        let _ = std::io::stdout().flush();
+        std::process::exit(EXIT_TIMEOUT.into());
+    });
 }
 
 pub fn answer_json(label: &str, a: &Answer) -> serde_json::Value {
