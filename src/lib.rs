@@ -6,6 +6,7 @@
 //! sees point clouds. See ARCHITECTURE.md for the code map.
 
 pub mod cli;
+pub mod compare;
 pub mod cplus;
 pub mod diag;
 pub mod oracle;

@@ -215,6 +215,19 @@ pub fn solve(
     opts: &SolveOptions,
     oracle: Option<Rc<RefCell<OracleCalls>>>,
 ) -> Result<Answer, SolveError> {
+    solve_program(program, opts, oracle, Some(desc))
+}
+
+/// Solve an incremental program: causeway's translation, or a hand-written encoding with the
+/// same interface (parts `base`, `step(t)`, `check(t)` with `#external query(t)`, and shown
+/// atoms `h(c,v,t)`, `o(a,v,t)`, `r(c,v)`). `desc`, when known, orders the printed atoms as
+/// declared.
+pub fn solve_program(
+    program: &Program,
+    opts: &SolveOptions,
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    desc: Option<&Description>,
+) -> Result<Answer, SolveError> {
     let start = Instant::now();
     let deadline = opts.timeout.map(|d| start + d);
     let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), opts.models.to_string()];
@@ -358,20 +371,19 @@ fn read_stats(ctl: &Ctl, stats: &mut Stats) {
     stats.rules = stats.rules.max(get("problem.lp.rules"));
 }
 
-/// Turns model symbols back into C+ atoms.
+/// Turns model symbols back into C+ atoms: a constant whose value is `true` prints by name,
+/// `false` and `none` not at all, anything else as `c=v`.
 struct Decoder {
-    by_name: HashMap<(String, usize), (ConstId, bool)>,
+    /// Declaration order of the constants, for printing; unknown constants sort last.
+    order: HashMap<(String, usize), ConstId>,
 }
 
 impl Decoder {
-    fn new(desc: &Description) -> Self {
-        let by_name = desc
-            .constants
-            .iter()
-            .enumerate()
-            .map(|(i, c)| ((c.name.clone(), c.args.len()), (i, c.boolean)))
-            .collect();
-        Decoder { by_name }
+    fn new(desc: Option<&Description>) -> Self {
+        let order = desc
+            .map(|d| d.constants.iter().enumerate().map(|(i, c)| ((c.name.clone(), c.args.len()), i)).collect())
+            .unwrap_or_default();
+        Decoder { order }
     }
 
     fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
@@ -393,17 +405,11 @@ impl Decoder {
                 _ => continue,
             };
             let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
-            let Some(&(id, boolean)) = self.by_name.get(&key) else { continue };
-            let value = v.to_string();
-            let text = if boolean {
-                if value != "true" {
-                    continue;
-                }
-                c.to_string()
-            } else if value == "none" {
-                continue;
-            } else {
-                format!("{c}={value}")
+            let id = self.order.get(&key).copied().unwrap_or(usize::MAX);
+            let text = match v.to_string().as_str() {
+                "true" => c.to_string(),
+                "false" | "none" => continue,
+                value => format!("{c}={value}"),
             };
             slot.push((id, text));
         }

@@ -3,6 +3,7 @@
 
 mod bench;
 mod bench_cplus;
+mod compare;
 mod perceive;
 mod solve;
 
@@ -29,6 +30,8 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Print the ASP program a description translates to.
     Translate(solve::TranslateArgs),
+    /// Compare two encodings of a domain (C+ or hand-written ASP): size, time, plans.
+    Compare(compare::CompareArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
     /// Benchmarks.
@@ -41,6 +44,7 @@ pub fn run() -> ExitCode {
     let result = match cli.command {
         Command::Solve(a) => return solve::run_solve(a),
         Command::Translate(a) => return solve::run_translate(a),
+        Command::Compare(a) => return compare::run(a),
         Command::Perceive(args) => perceive::run(args),
         Command::Bench(target) => bench::run(target),
     };

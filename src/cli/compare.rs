@@ -1,0 +1,112 @@
+//! `causeway compare A B`: two encodings of one domain side by side.
+
+use super::solve::{EncodingArg, Format, parse_maxstep};
+use super::{EXIT_INPUT, EXIT_INTERNAL};
+use crate::compare::{CompareError, Comparison, Request, Side, SideReport, compare};
+use crate::solve::History;
+use clap::Args;
+use serde_json::json;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// First side: a C+ description, or a hand-written ASP encoding (`.lp`).
+    pub a: PathBuf,
+    /// Second side.
+    pub b: PathBuf,
+    /// Query label of the C+ sides (default: query 0, else the first).
+    #[arg(long, short = 'q')]
+    pub query: Option<String>,
+    /// Horizon for both sides: `N`, `A..B` or `A..infinity` (default: the C+ query's).
+    #[arg(long)]
+    pub maxstep: Option<String>,
+    /// Models per side at the answer length (0 = all, needed to decide equivalence).
+    #[arg(long, short = 'n', default_value_t = 0)]
+    pub models: usize,
+    /// Translation of side A when it is C+.
+    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
+    pub encoding_a: EncodingArg,
+    /// Translation of side B when it is C+.
+    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
+    pub encoding_b: EncodingArg,
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+pub fn run(args: CompareArgs) -> ExitCode {
+    let maxstep = match args.maxstep.as_deref().map(parse_maxstep).transpose() {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let a = Side::from_path(&args.a, args.encoding_a.into());
+    let b = Side::from_path(&args.b, args.encoding_b.into());
+    let req = Request { query: args.query.as_deref(), maxstep, models: args.models, timeout: args.timeout.map(Duration::from_secs_f64) };
+    let c = match compare(&a, &b, &req) {
+        Ok(c) => c,
+        Err(CompareError::Input(e)) => {
+            eprintln!("{}", e.trim_end());
+            return ExitCode::from(EXIT_INPUT);
+        }
+        Err(CompareError::Solver(e)) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(EXIT_INTERNAL);
+        }
+    };
+    match args.format {
+        Format::Json => println!("{}", to_json(&c)),
+        Format::Text => print_text(&c),
+    }
+    ExitCode::SUCCESS
+}
+
+fn side_json(s: &SideReport) -> serde_json::Value {
+    let a = &s.answer;
+    json!({
+        "name": s.name, "result": a.outcome.as_str(), "maxstep": a.maxstep, "model_count": a.models.len(),
+        "exhausted": a.exhausted, "atoms": a.stats.atoms, "rules": a.stats.rules,
+        "translate_s": a.stats.translate_s, "ground_s": a.stats.ground_s, "solve_s": a.stats.solve_s,
+        "choices": a.stats.choices, "conflicts": a.stats.conflicts,
+    })
+}
+
+fn to_json(c: &Comparison) -> serde_json::Value {
+    let plan = |h: &Option<History>| h.as_ref().map(|m| json!({"states": m.states, "actions": m.actions}));
+    json!({
+        "equivalent": c.equivalent, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal,
+        "a": side_json(&c.a), "b": side_json(&c.b),
+        "only_in_a": plan(&c.only_in_a), "only_in_b": plan(&c.only_in_b),
+    })
+}
+
+fn print_text(c: &Comparison) {
+    println!("A: {}\nB: {}\n", c.a.name, c.b.name);
+    println!("| | A | B |\n|---|---|---|");
+    let (a, b) = (&c.a.answer, &c.b.answer);
+    let row = |k: &str, x: String, y: String| println!("| {k} | {x} | {y} |");
+    row("result", a.outcome.as_str().into(), b.outcome.as_str().into());
+    row("shortest length", format!("{:?}", a.maxstep), format!("{:?}", b.maxstep));
+    let count = |x: &crate::solve::Answer| format!("{}{}", x.models.len(), if x.exhausted { "" } else { "+" });
+    row("models", count(a), count(b));
+    row("ground atoms", a.stats.atoms.to_string(), b.stats.atoms.to_string());
+    row("ground rules", a.stats.rules.to_string(), b.stats.rules.to_string());
+    row("ground (s)", format!("{:.3}", a.stats.ground_s), format!("{:.3}", b.stats.ground_s));
+    row("solve (s)", format!("{:.3}", a.stats.solve_s), format!("{:.3}", b.stats.solve_s));
+    println!();
+    println!("plans equal: {}   histories equal: {}", c.plans_equal, c.histories_equal);
+    println!("{}", if c.equivalent { "EQUIVALENT" } else { "NOT EQUIVALENT" });
+    for (side, h) in [("A", &c.only_in_a), ("B", &c.only_in_b)] {
+        if let Some(h) = h {
+            println!("\na plan only {side} has:");
+            for (t, acts) in h.actions.iter().enumerate() {
+                println!("  {t}: {}", acts.join("  "));
+            }
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! Comparing two encodings of one domain: is another encoding equivalent, which grounds
+//! smaller, which solves faster.
+//!
+//! Each side is a C+ description (translated with a chosen encoding) or a hand-written ASP
+//! encoding with causeway's interface: parts `base`, `step(t)` and `check(t)` with
+//! `#external query(t).`, and the shown atoms `h(c,v,t)` (fluent c has value v at state t),
+//! `o(a,v,t)` (action a has value v in the transition from t) and `r(c,v)` (rigid). Both sides
+//! are solved for all models at their shortest length, and compared as sets of plans (action
+//! sequences) and of histories.
+
+use crate::cplus::check::CheckOptions;
+use crate::cplus::desc::{Description, MaxStep};
+use crate::cplus::read::read_description;
+use crate::cplus::translate::{Encoding, Program, translate};
+use crate::solve::{Answer, History, Outcome, SolveOptions, solve_program};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// One side of a comparison.
+#[derive(Clone, Debug)]
+pub enum Side {
+    Cplus { file: PathBuf, encoding: Encoding },
+    Asp { file: PathBuf },
+}
+
+impl Side {
+    /// `.lp` files are hand-written ASP; anything else is C+.
+    pub fn from_path(file: &Path, encoding: Encoding) -> Side {
+        if file.extension().is_some_and(|e| e == "lp") {
+            Side::Asp { file: file.to_path_buf() }
+        } else {
+            Side::Cplus { file: file.to_path_buf(), encoding }
+        }
+    }
+
+    pub fn describe(&self) -> String {
+        match self {
+            Side::Cplus { file, encoding } => format!("{} (C+, {encoding:?} translation)", file.display()),
+            Side::Asp { file } => format!("{} (ASP)", file.display()),
+        }
+    }
+}
+
+/// The figures of one side.
+#[derive(Clone, Debug)]
+pub struct SideReport {
+    pub name: String,
+    pub answer: Answer,
+}
+
+#[derive(Clone, Debug)]
+pub struct Comparison {
+    pub a: SideReport,
+    pub b: SideReport,
+    /// Same outcome, same shortest length, and every model at that length enumerated on both
+    /// sides with the same sets of histories.
+    pub equivalent: bool,
+    pub plans_equal: bool,
+    pub histories_equal: bool,
+    /// A plan of A that B lacks, and one of B that A lacks.
+    pub only_in_a: Option<History>,
+    pub only_in_b: Option<History>,
+}
+
+pub struct Request<'a> {
+    pub query: Option<&'a str>,
+    pub maxstep: Option<MaxStep>,
+    /// Models per side at the answer length; 0 = all (needed to decide equivalence).
+    pub models: usize,
+    pub timeout: Option<std::time::Duration>,
+}
+
+/// Why a comparison could not be made.
+#[derive(Debug)]
+pub enum CompareError {
+    /// A side could not be read (rendered diagnostics or a file error).
+    Input(String),
+    /// clingo failed on a side.
+    Solver(String),
+}
+
+pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
+    // A hand-written side takes its horizon from the C+ side's query unless one is given.
+    let prepared_a = prepare(a, req)?;
+    let prepared_b = prepare(b, req)?;
+    let maxstep = req
+        .maxstep
+        .clone()
+        .or(prepared_a.maxstep.clone())
+        .or(prepared_b.maxstep.clone())
+        .ok_or_else(|| CompareError::Input("neither side gives a maxstep: pass --maxstep".into()))?;
+    let a = run_side(a, prepared_a, &maxstep, req)?;
+    let b = run_side(b, prepared_b, &maxstep, req)?;
+    let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
+    let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
+    let plans_equal = plans(&a) == plans(&b);
+    let histories_equal = histories(&a) == histories(&b);
+    let first_missing = |x: &SideReport, y: &SideReport| {
+        let ys = plans(y);
+        x.answer.models.iter().find(|m| !ys.contains(&m.actions)).cloned()
+    };
+    let equivalent = a.answer.outcome == b.answer.outcome
+        && a.answer.outcome != Outcome::Unknown
+        && a.answer.maxstep == b.answer.maxstep
+        && a.answer.exhausted
+        && b.answer.exhausted
+        && histories_equal;
+    Ok(Comparison {
+        only_in_a: first_missing(&a, &b),
+        only_in_b: first_missing(&b, &a),
+        a,
+        b,
+        equivalent,
+        plans_equal,
+        histories_equal,
+    })
+}
+
+struct Prepared {
+    program: Program,
+    desc: Option<Description>,
+    maxstep: Option<MaxStep>,
+    translate_s: f64,
+}
+
+fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
+    let t0 = std::time::Instant::now();
+    match side {
+        Side::Asp { file } => {
+            let text = std::fs::read_to_string(file).map_err(|e| CompareError::Input(format!("{}: {e}", file.display())))?;
+            // `#program` directives inside the text declare the parts.
+            let program = Program { base: text, step: String::new(), check: String::new(), param: "t".into() };
+            Ok(Prepared { program, desc: None, maxstep: None, translate_s: 0.0 })
+        }
+        Side::Cplus { file, encoding } => {
+            let (desc, sources, mut diags) = read_description(std::slice::from_ref(file), &CheckOptions::default(), false);
+            let query = match req.query {
+                Some(l) => desc.query(l).cloned(),
+                None => desc.query("0").or(desc.queries.first()).cloned(),
+            };
+            if !diags.has_errors() && query.is_none() {
+                diags.error(None, format!("{}: no such query", file.display()));
+            }
+            let program = if diags.has_errors() {
+                Program::default()
+            } else {
+                translate(&desc, query.as_ref(), &sources, *encoding, &mut diags)
+            };
+            if diags.has_errors() {
+                return Err(CompareError::Input(diags.render(&sources)));
+            }
+            let maxstep = query.map(|q| q.maxstep);
+            Ok(Prepared { program, desc: Some(desc), maxstep, translate_s: t0.elapsed().as_secs_f64() })
+        }
+    }
+}
+
+fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Result<SideReport, CompareError> {
+    let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args: Vec::new() };
+    let mut answer = solve_program(&p.program, &opts, None, p.desc.as_ref())
+        .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe())))?;
+    answer.stats.translate_s = p.translate_s;
+    Ok(SideReport { name: side.describe(), answer })
+}

@@ -1,0 +1,39 @@
+//! `causeway compare`: equivalent encodings are recognised, and a wrong one is caught with a
+//! plan that shows the difference.
+
+use std::process::Command;
+
+fn compare(a: &str, b: &str, extra: &[&str]) -> serde_json::Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["compare", a, b, "--format", "json"])
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn cplus_and_hand_written_blocks_world_are_equivalent() {
+    for extra in [&[][..], &["--maxstep", "6"][..]] {
+        let v = compare("encodings/blocks.cp", "encodings/blocks.lp", extra);
+        assert_eq!(v["equivalent"], true, "{v}");
+        assert_eq!(v["a"]["model_count"], v["b"]["model_count"]);
+    }
+    let v = compare("encodings/blocks.cp", "encodings/blocks.lp", &["--maxstep", "6"]);
+    assert!(v["a"]["model_count"].as_u64().unwrap() > 1, "a horizon with several plans: {v}");
+}
+
+#[test]
+fn translation_variants_are_equivalent() {
+    let v = compare("encodings/blocks.cp", "encodings/blocks.cp", &["--encoding-b", "pairwise", "--maxstep", "6"]);
+    assert_eq!(v["equivalent"], true, "{v}");
+}
+
+#[test]
+fn a_wrong_encoding_is_caught_with_a_witness_plan() {
+    let v = compare("encodings/blocks.cp", "tests/data/blocks-covered-moves.lp", &[]);
+    assert_eq!(v["equivalent"], false, "{v}");
+    assert!(v["only_in_b"].is_object(), "the extra plan is shown: {v}");
+}
