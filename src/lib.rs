@@ -11,3 +11,4 @@ pub mod diag;
 pub mod oracle;
 pub mod perception;
 pub mod solve;
+pub mod workbench;

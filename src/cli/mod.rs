@@ -4,6 +4,7 @@
 mod bench;
 mod perceive;
 mod solve;
+mod test;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -30,6 +31,8 @@ enum Command {
     Translate(solve::TranslateArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Run domains against their expected answers (expected.json or `% expect` comments).
+    Test(test::TestArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -40,6 +43,7 @@ pub fn run() -> ExitCode {
     let result = match cli.command {
         Command::Solve(a) => return solve::run_solve(a),
         Command::Translate(a) => return solve::run_translate(a),
+        Command::Test(a) => return test::run(a),
         Command::Perceive(args) => perceive::run(args),
         Command::Bench(target) => bench::run(target),
     };

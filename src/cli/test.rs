@@ -1,0 +1,75 @@
+//! `causeway test`: regression-test domains against their expected answers (see
+//! [`crate::workbench`] for where expectations live and their syntax).
+
+use super::EXIT_INPUT;
+use crate::workbench::discover::discover;
+use crate::workbench::runner::{RunOptions, run_all};
+use crate::workbench::update::update;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args, Debug)]
+pub struct TestArgs {
+    /// Folders (searched for expected.json and .cp files with `% expect` lines) or files.
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Rewrite the expectations of failing cases from their actual results.
+    #[arg(long)]
+    pub update: bool,
+    /// Cases run at once (default: the number of cores).
+    #[arg(long, short = 'j')]
+    pub jobs: Option<usize>,
+    /// Run only cases whose name contains this text.
+    #[arg(long)]
+    pub filter: Option<String>,
+    /// Seconds per case.
+    #[arg(long, default_value_t = 120.0)]
+    pub timeout: f64,
+}
+
+pub fn run(args: TestArgs) -> ExitCode {
+    let mut cases = match discover(&args.paths) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("causeway test: {e}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    };
+    if let Some(f) = &args.filter {
+        cases.retain(|c| c.name.contains(f.as_str()));
+    }
+    let exe = match std::env::current_exe() {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("causeway test: cannot find the causeway executable: {e}");
+            return ExitCode::from(super::EXIT_INTERNAL);
+        }
+    };
+    let jobs = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let opts = RunOptions { exe, jobs, timeout: args.timeout };
+    let results = run_all(&cases, &opts, |case, r| {
+        if r.passed() {
+            println!("ok   {} ({:.2} s)", case.name, r.seconds);
+        } else {
+            println!("FAIL {} ({:.2} s)\n{}", case.name, r.seconds, r.diff.render());
+        }
+    });
+    let failed = results.iter().filter(|r| !r.passed()).count();
+    println!("{} passed, {failed} failed", results.len() - failed);
+    if args.update && failed > 0 {
+        match update(&cases, &results) {
+            Ok(stuck) => {
+                println!("updated the expectations of {} case(s)", failed - stuck.len());
+                for s in &stuck {
+                    println!("not updated (the run gave no answer): {s}");
+                }
+            }
+            Err(e) => {
+                eprintln!("causeway test: {e}");
+                return ExitCode::from(EXIT_INPUT);
+            }
+        }
+    }
+    if failed == 0 { ExitCode::SUCCESS } else { ExitCode::FAILURE }
+}

@@ -1,0 +1,146 @@
+//! Finding test cases under the paths given to `causeway test`: every `expected.json` (a suite
+//! in the shared format) and every `.cp` file with `% expect…` directives.
+
+use super::case::{Case, Check, Origin};
+use super::expect::{Directive, QueryExpect, parse_directives};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+/// All cases under `paths`, in a stable order (paths as given, folders walked sorted).
+pub fn discover(paths: &[PathBuf]) -> Result<Vec<Case>, String> {
+    let mut cases = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            walk(p, &mut cases)?;
+        } else if p.is_file() {
+            let before = cases.len();
+            file(p, &mut cases)?;
+            if cases.len() == before {
+                return Err(format!("{}: no expectations (neither an expected.json nor a .cp file with `% expect` lines)", p.display()));
+            }
+        } else {
+            return Err(format!("{}: no such file or folder", p.display()));
+        }
+    }
+    Ok(cases)
+}
+
+fn walk(dir: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .map(|e| e.map(|e| e.path()).map_err(|e| format!("{}: {e}", dir.display())))
+        .collect::<Result<_, _>>()?;
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            walk(&p, cases)?;
+        } else {
+            file(&p, cases)?;
+        }
+    }
+    Ok(())
+}
+
+fn file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
+    if p.file_name().is_some_and(|n| n == "expected.json") {
+        json_suite(p, cases)
+    } else if p.extension().is_some_and(|e| e == "cp") {
+        cp_file(p, cases)
+    } else {
+        Ok(())
+    }
+}
+
+fn parent(p: &Path) -> PathBuf {
+    match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+fn cp_file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
+    let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    let text = String::from_utf8_lossy(&bytes);
+    let directives = parse_directives(&text).map_err(|(line, msg)| format!("{}:{line}: {msg}", p.display()))?;
+    let mut flags = Vec::new();
+    let mut diags = Vec::new();
+    let mut queries: Vec<(usize, QueryExpect)> = Vec::new();
+    for d in directives {
+        match d.directive {
+            Directive::Flags(f) => flags.extend(f),
+            Directive::Diag(e) => diags.push(e),
+            Directive::Query(q) => {
+                if queries.iter().any(|(_, o)| o.label == q.label) {
+                    return Err(format!("{}:{}: a second expectation for query {}", p.display(), d.line, q.label));
+                }
+                queries.push((d.line, q));
+            }
+        }
+    }
+    let name = p.file_name().expect("a file").to_string_lossy().to_string();
+    let case = |label: String, check: Check, line: Option<usize>| Case {
+        name: format!("{}{label}", p.display()),
+        dir: parent(p),
+        files: vec![name.clone()],
+        flags: flags.clone(),
+        check,
+        origin: Origin::Comment { file: p.to_path_buf(), line },
+    };
+    if queries.is_empty() {
+        if !diags.is_empty() {
+            cases.push(case(" diagnostics".into(), Check::Diagnostics(diags), None));
+        }
+        return Ok(());
+    }
+    for (line, q) in queries {
+        let label = format!(" query {}", q.label);
+        cases.push(case(label, Check::Query { expect: q, diags: Some(diags.clone()) }, Some(line)));
+    }
+    Ok(())
+}
+
+fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
+    let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    let v: Value = serde_json::from_str(&text).map_err(|e| format!("{}:{}:{}: bad JSON: {e}", p.display(), e.line(), e.column()))?;
+    let entries = v.as_array().ok_or_else(|| format!("{}: expected a list of entries", p.display()))?;
+    for (index, e) in entries.iter().enumerate() {
+        let bad = |what: &str| format!("{}: entry {index}: {what}", p.display());
+        let files: Vec<String> = e
+            .get("files")
+            .and_then(Value::as_array)
+            .filter(|f| !f.is_empty())
+            .and_then(|f| f.iter().map(|x| x.as_str().map(String::from)).collect())
+            .ok_or_else(|| bad("\"files\" must be a non-empty list of strings"))?;
+        let label = match e.get("query") {
+            Some(Value::String(s)) => s.clone(),
+            Some(Value::Number(n)) => n.to_string(),
+            _ => return Err(bad("\"query\" must be a string")),
+        };
+        let satisfiable = match e.get("result").and_then(Value::as_str) {
+            Some("SATISFIABLE") => true,
+            Some("UNSATISFIABLE") => false,
+            _ => return Err(bad("\"result\" must be \"SATISFIABLE\" or \"UNSATISFIABLE\"")),
+        };
+        let number = |key: &str| -> Result<Option<u64>, String> {
+            match e.get(key) {
+                None | Some(Value::Null) => Ok(None),
+                Some(v) => v.as_u64().map(Some).ok_or_else(|| bad(&format!("\"{key}\" must be a non-negative integer or null"))),
+            }
+        };
+        // As in conformance.py: maxstep and model counts are checked for satisfiable entries.
+        let (maxstep, models) = if satisfiable {
+            (number("maxstep")?.map(|m| m as u32), number("model_count")?.map(|n| n as usize))
+        } else {
+            (None, None)
+        };
+        cases.push(Case {
+            name: format!("{}: {} query {label}", p.display(), files.join(" ")),
+            dir: parent(p),
+            files,
+            flags: Vec::new(),
+            check: Check::Query { expect: QueryExpect { label, satisfiable, maxstep, models }, diags: None },
+            origin: Origin::Json { file: p.to_path_buf(), index },
+        });
+    }
+    Ok(())
+}

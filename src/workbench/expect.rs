@@ -1,0 +1,238 @@
+//! The `% expect…` comment syntax: parsing directives out of a `.cp` file and printing them
+//! back, so that reading and `--update` agree on one format (see the module doc of
+//! [`crate::workbench`]).
+
+use std::fmt;
+
+/// The answer a query must give.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct QueryExpect {
+    pub label: String,
+    pub satisfiable: bool,
+    /// Length of the histories found (only for satisfiable queries).
+    pub maxstep: Option<u32>,
+    /// Exact number of models, all enumerated (only for satisfiable queries).
+    pub models: Option<usize>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    Error,
+    Warning,
+}
+
+impl Level {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Level::Error => "error",
+            Level::Warning => "warning",
+        }
+    }
+}
+
+/// Where a diagnostic points: `file` is `None` for the `.cp` file the expectation is in.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Location {
+    pub file: Option<String>,
+    pub line: usize,
+    pub col: usize,
+}
+
+/// One diagnostic a run must report (or did report: then `text` is the whole message).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DiagExpect {
+    pub level: Level,
+    pub at: Option<Location>,
+    pub text: String,
+}
+
+impl DiagExpect {
+    /// Whether an actual diagnostic satisfies this expectation.
+    pub fn matches(&self, actual: &DiagExpect) -> bool {
+        self.level == actual.level && self.at == actual.at && actual.text.contains(&self.text)
+    }
+}
+
+/// One parsed directive.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Directive {
+    Query(QueryExpect),
+    Diag(DiagExpect),
+    Flags(Vec<String>),
+}
+
+/// A directive and the 1-based line it is on.
+#[derive(Clone, Debug)]
+pub struct Located {
+    pub line: usize,
+    pub directive: Directive,
+}
+
+const PREFIX: &str = "expect";
+
+/// All directives in a file's text. A `%` comment line whose first word starts with `expect`
+/// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored.
+pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, String)> {
+    let mut out = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let Some(body) = raw.trim_start().strip_prefix('%') else { continue };
+        let body = body.trim_start();
+        let Some((keyword, rest)) = body.split_once(':') else { continue };
+        if !keyword.starts_with(PREFIX) || keyword.contains(char::is_whitespace) {
+            continue;
+        }
+        let rest = rest.trim();
+        let directive = match keyword {
+            "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, e))?),
+            "expect-error" => Directive::Diag(parse_diag(Level::Error, rest)),
+            "expect-warning" => Directive::Diag(parse_diag(Level::Warning, rest)),
+            "expect-flags" => Directive::Flags(rest.split_whitespace().map(String::from).collect()),
+            other => {
+                return Err((
+                    line,
+                    format!("unknown directive `{other}:`; expected expect:, expect-error:, expect-warning: or expect-flags:"),
+                ));
+            }
+        };
+        out.push(Located { line, directive });
+    }
+    Ok(out)
+}
+
+fn parse_query(s: &str) -> Result<QueryExpect, String> {
+    let usage = "expected `query LABEL: SATISFIABLE|UNSATISFIABLE [maxstep N] [models N]`";
+    let rest = s.strip_prefix("query").ok_or_else(|| usage.to_string())?;
+    let (label, answer) = rest.split_once(':').ok_or_else(|| usage.to_string())?;
+    let label = label.trim();
+    if label.is_empty() || label.contains(char::is_whitespace) {
+        return Err(format!("bad query label `{label}`; {usage}"));
+    }
+    let mut words = answer.split_whitespace();
+    let satisfiable = match words.next() {
+        Some("SATISFIABLE") => true,
+        Some("UNSATISFIABLE") => false,
+        other => return Err(format!("bad result `{}`; {usage}", other.unwrap_or(""))),
+    };
+    let mut q = QueryExpect { label: label.to_string(), satisfiable, maxstep: None, models: None };
+    while let Some(key) = words.next() {
+        let value = words.next().ok_or_else(|| format!("`{key}` needs a number; {usage}"))?;
+        let bad = || format!("`{key} {value}`: not a non-negative integer");
+        match key {
+            "maxstep" if q.maxstep.is_none() => q.maxstep = Some(value.parse().map_err(|_| bad())?),
+            "models" if q.models.is_none() => q.models = Some(value.parse().map_err(|_| bad())?),
+            _ => return Err(format!("unexpected `{key}`; {usage}")),
+        }
+    }
+    if !satisfiable && (q.maxstep.is_some() || q.models.is_some()) {
+        return Err("an UNSATISFIABLE query has no maxstep or models".into());
+    }
+    Ok(q)
+}
+
+fn parse_diag(level: Level, s: &str) -> DiagExpect {
+    let (first, text) = s.split_once(char::is_whitespace).unwrap_or((s, ""));
+    match parse_location(first) {
+        Some(at) => DiagExpect { level, at: Some(at), text: text.trim().to_string() },
+        None => DiagExpect { level, at: None, text: s.to_string() },
+    }
+}
+
+/// `LINE:COL` or `FILE:LINE:COL`.
+pub fn parse_location(s: &str) -> Option<Location> {
+    let mut parts = s.rsplitn(3, ':');
+    let col = parts.next()?.parse().ok()?;
+    let line = parts.next()?.parse().ok()?;
+    let file = parts.next().map(String::from);
+    if file.as_deref() == Some("") {
+        return None;
+    }
+    Some(Location { file, line, col })
+}
+
+impl fmt::Display for QueryExpect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "query {}: {}", self.label, if self.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" })?;
+        if let Some(m) = self.maxstep {
+            write!(f, " maxstep {m}")?;
+        }
+        if let Some(n) = self.models {
+            write!(f, " models {n}")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(file) = &self.file {
+            write!(f, "{file}:")?;
+        }
+        write!(f, "{}:{}", self.line, self.col)
+    }
+}
+
+impl fmt::Display for DiagExpect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.level.as_str())?;
+        if let Some(at) = &self.at {
+            write!(f, " {at}")?;
+        }
+        write!(f, " {}", self.text)
+    }
+}
+
+/// The comment line that states a directive, as `--update` writes it.
+pub fn comment_line(d: &Directive) -> String {
+    match d {
+        Directive::Query(q) => format!("% expect: {q}"),
+        Directive::Diag(e) => {
+            let at = e.at.as_ref().map(|a| format!("{a} ")).unwrap_or_default();
+            format!("% expect-{}: {at}{}", e.level.as_str(), e.text)
+        }
+        Directive::Flags(f) => format!("% expect-flags: {}", f.join(" ")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn directives_round_trip() {
+        let text = "% header, expected to be ignored\n\
+                    % expect: query 0: SATISFIABLE maxstep 4 models 1\n\
+                    %expect: query late: UNSATISFIABLE\n\
+                    % expect-error: 3:5 undeclared `x`\n\
+                    % expect-warning: inc.cp:1:2 skipped\n\
+                    % expect-error: no query\n\
+                    % expect-flags: --strict\n";
+        let ds = parse_directives(text).unwrap();
+        assert_eq!(ds.len(), 6);
+        assert_eq!(ds[0].line, 2);
+        let lines: Vec<String> = ds.iter().map(|d| comment_line(&d.directive)).collect();
+        assert_eq!(lines[0], "% expect: query 0: SATISFIABLE maxstep 4 models 1");
+        assert_eq!(lines[1], "% expect: query late: UNSATISFIABLE");
+        assert_eq!(lines[2], "% expect-error: 3:5 undeclared `x`");
+        assert_eq!(lines[3], "% expect-warning: inc.cp:1:2 skipped");
+        assert_eq!(lines[4], "% expect-error: no query");
+        for (d, l) in ds.iter().zip(&lines) {
+            assert_eq!(parse_directives(l).unwrap()[0].directive, d.directive);
+        }
+    }
+
+    #[test]
+    fn malformed_directives_name_the_line() {
+        for bad in [
+            "% expect: query 0 SATISFIABLE",
+            "% expect: query 0: SAT",
+            "% expect: query 0: SATISFIABLE models x",
+            "% expect: query 0: UNSATISFIABLE maxstep 3",
+            "% expect: query 0: SATISFIABLE maxstep",
+            "% expect-eror: 1:1 x",
+        ] {
+            let err = parse_directives(&format!("a.\n{bad}\n")).unwrap_err();
+            assert_eq!(err.0, 2, "{bad}");
+        }
+    }
+}

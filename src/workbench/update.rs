@@ -1,0 +1,111 @@
+//! `causeway test --update`: write the actual results of failing cases back into their
+//! expectations (comment lines of `.cp` files, entries of `expected.json`), so that the next run
+//! passes. Meant to be run after reviewing the diffs.
+
+use super::case::{Case, Check, Origin};
+use super::expect::{Directive, comment_line, parse_directives};
+use super::outcome::{Diff, diag_diff, observed};
+use super::runner::CaseResult;
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// Rewrite the expectations of every failing case. Returns the names of cases whose run gave
+/// nothing to write (e.g. a query that failed with a bad-input error), which stay failing.
+pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<String>, String> {
+    let mut stuck = Vec::new();
+    let mut cp: BTreeMap<PathBuf, Vec<(&Case, &CaseResult)>> = BTreeMap::new();
+    let mut json: BTreeMap<PathBuf, Vec<(usize, &Case, &CaseResult)>> = BTreeMap::new();
+    for (case, r) in cases.iter().zip(results).filter(|(_, r)| !r.passed()) {
+        match &case.origin {
+            Origin::Comment { file, .. } => cp.entry(file.clone()).or_default().push((case, r)),
+            Origin::Json { file, index } => json.entry(file.clone()).or_default().push((*index, case, r)),
+        }
+    }
+    for (file, items) in cp {
+        update_cp(&file, &items, &mut stuck)?;
+    }
+    for (file, items) in json {
+        update_json(&file, &items, &mut stuck)?;
+    }
+    Ok(stuck)
+}
+
+fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let directives = parse_directives(&text).map_err(|(line, msg)| format!("{}:{line}: {msg}", file.display()))?;
+    let mut lines: Vec<Option<String>> = text.lines().map(|l| Some(l.to_string())).collect();
+    let mut new_diags = None;
+    for (case, r) in items {
+        let expected = match &case.check {
+            Check::Query { diags: Some(d), .. } | Check::Diagnostics(d) => d,
+            Check::Query { diags: None, .. } => unreachable!("comment cases always check diagnostics"),
+        };
+        let mut d = Diff::default();
+        diag_diff(expected, &r.actual.diags, &mut d);
+        if !d.is_empty() {
+            new_diags = Some(r.actual.diags.clone());
+        }
+        if let (Check::Query { expect, .. }, Some(line)) = (&case.check, origin_line(case)) {
+            match r.actual.answer.as_ref().map(|a| observed(expect, a)) {
+                Some(Ok(got)) => lines[line - 1] = Some(comment_line(&Directive::Query(got))),
+                _ => stuck.push(case.name.clone()),
+            }
+        }
+    }
+    if let Some(diags) = new_diags {
+        let old: Vec<usize> = directives.iter().filter(|d| matches!(d.directive, Directive::Diag(_))).map(|d| d.line).collect();
+        let at = old.first().copied().unwrap_or_else(|| directives.last().map_or(0, |d| d.line) + 1);
+        for l in &old {
+            lines[l - 1] = None;
+        }
+        // The rewrite moves the lines below it, and with them the diagnostics located there.
+        let added = diags.len();
+        let moved = |line: usize| line - old.iter().filter(|&&o| o < line).count() + if line >= at { added } else { 0 };
+        let fresh: Vec<Option<String>> = diags
+            .into_iter()
+            .map(|mut d| {
+                if let Some(loc) = d.at.as_mut().filter(|l| l.file.is_none()) {
+                    loc.line = moved(loc.line);
+                }
+                Some(comment_line(&Directive::Diag(d)))
+            })
+            .collect();
+        lines.splice(at - 1..at - 1, fresh);
+    }
+    let mut out: String = lines.into_iter().flatten().collect::<Vec<_>>().join("\n");
+    out.push('\n');
+    std::fs::write(file, out).map_err(|e| format!("{}: {e}", file.display()))
+}
+
+fn origin_line(case: &Case) -> Option<usize> {
+    match case.origin {
+        Origin::Comment { line, .. } => line,
+        Origin::Json { .. } => None,
+    }
+}
+
+fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let mut v: Value = serde_json::from_str(&text).map_err(|e| format!("{}: bad JSON: {e}", file.display()))?;
+    for (index, case, r) in items {
+        let Check::Query { expect, .. } = &case.check else { unreachable!("JSON entries are queries") };
+        let Some(Ok(got)) = r.actual.answer.as_ref().map(|a| observed(expect, a)) else {
+            stuck.push(case.name.clone());
+            continue;
+        };
+        let entry = v.get_mut(index).and_then(Value::as_object_mut).ok_or_else(|| format!("{}: entry {index} vanished", file.display()))?;
+        entry.insert("result".into(), (if got.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" }).into());
+        if got.satisfiable {
+            entry.insert("maxstep".into(), got.maxstep.into());
+            if let Some(n) = got.models {
+                entry.insert("model_count".into(), n.into());
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let fmt = serde_json::ser::PrettyFormatter::with_indent(b" ");
+    serde::Serialize::serialize(&v, &mut serde_json::Serializer::with_formatter(&mut out, fmt)).map_err(|e| e.to_string())?;
+    out.push(b'\n');
+    std::fs::write(file, out).map_err(|e| format!("{}: {e}", file.display()))
+}
