@@ -1,0 +1,2 @@
+% Included by recursive_a.cp (no expectations of its own).
+:- include 'recursive_a.cp'.

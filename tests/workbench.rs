@@ -1,0 +1,92 @@
+//! The test runner itself (`causeway test`), on temporary copies: a wrong expectation fails
+//! with a diff, `--update` fixes it, and bad input is an error naming the file and line.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// A fresh scratch folder holding copies of some test files.
+fn scratch(name: &str, files: &[(&str, &str)]) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("causeway-workbench-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let tests = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    for (from, to) in files {
+        std::fs::copy(tests.join(from), dir.join(to)).unwrap();
+    }
+    dir
+}
+
+fn test(args: &[&str], dir: &Path) -> (Output, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway")).arg("test").args(args).arg(dir).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    (out, stdout)
+}
+
+fn edit(path: &Path, from: &str, to: &str) {
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(text.contains(from), "{from} not in {}", path.display());
+    std::fs::write(path, text.replacen(from, to, 1)).unwrap();
+}
+
+#[test]
+fn wrong_expectations_fail_and_update_fixes_them() {
+    let dir = scratch("update", &[("cplus/lamps.cp", "lamps.cp"), ("diagnostics/arity.cp", "arity.cp")]);
+    edit(&dir.join("lamps.cp"), "query 0: SATISFIABLE maxstep 2 models 2", "query 0: SATISFIABLE maxstep 2 models 5");
+    edit(&dir.join("lamps.cp"), "query 1: UNSATISFIABLE", "query 1: SATISFIABLE");
+    // arity.cp's two expected diagnostics become one wrong one: the update must write both,
+    // on lines that account for the line it adds.
+    let arity = std::fs::read_to_string(dir.join("arity.cp")).unwrap();
+    let expect_lines: Vec<&str> = arity.lines().filter(|l| l.starts_with("% expect-error:")).collect();
+    assert_eq!(expect_lines.len(), 2);
+    edit(&dir.join("arity.cp"), &format!("{}\n{}\n", expect_lines[0], expect_lines[1]), "% expect-error: 1:1 placeholder\n");
+    std::fs::write(
+        dir.join("expected.json"),
+        r#"[{"files": ["lamps.cp"], "query": "3", "result": "SATISFIABLE", "maxstep": 1, "model_count": 7, "basis": "kept"}]"#,
+    )
+    .unwrap();
+
+    let (out, stdout) = test(&[], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("- query 0: SATISFIABLE maxstep 2 models 5\n    + query 0: SATISFIABLE maxstep 2 models 2"), "{stdout}");
+    assert!(stdout.contains("- query 1: SATISFIABLE\n    + query 1: UNSATISFIABLE"), "{stdout}");
+    assert!(stdout.contains("+ query 3: SATISFIABLE maxstep 1 models 6"), "{stdout}");
+    assert!(stdout.contains("arity.cp diagnostics"), "{stdout}");
+    assert_eq!(stdout.lines().last(), Some("2 passed, 4 failed"), "{stdout}");
+
+    let (out, stdout) = test(&["--update"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    let (out, stdout) = test(&[], &dir);
+    assert!(out.status.success(), "{stdout}");
+    assert_eq!(stdout.lines().last(), Some("6 passed, 0 failed"));
+    let lamps = std::fs::read_to_string(dir.join("lamps.cp")).unwrap();
+    assert!(lamps.contains("% expect: query 0: SATISFIABLE maxstep 2 models 2\n% expect: query 1: UNSATISFIABLE\n"));
+    assert_eq!(std::fs::read_to_string(dir.join("arity.cp")).unwrap(), arity);
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
+    assert_eq!(json[0]["model_count"], 6);
+    assert_eq!(json[0]["basis"], "kept");
+
+    let (_, stdout) = test(&["--filter", "query reach"], &dir);
+    assert_eq!(stdout.lines().last(), Some("1 passed, 0 failed"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_input_names_the_file_and_line() {
+    let dir = scratch("bad", &[("cplus/lamps.cp", "lamps.cp")]);
+    edit(&dir.join("lamps.cp"), "% expect: query 1: UNSATISFIABLE", "% expect: query 1: UNSAT");
+    let (out, _) = test(&[], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("lamps.cp:15: bad result `UNSAT`"), "{stderr}");
+
+    std::fs::write(dir.join("lamps.cp"), "").unwrap();
+    std::fs::write(dir.join("expected.json"), "[{\"files\": [\"lamps.cp\"],\n \"query\": }]").unwrap();
+    let (out, _) = test(&[], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("expected.json:2:"), "{}", String::from_utf8_lossy(&out.stderr));
+
+    let (out, _) = test(&[], &dir.join("missing"));
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing: no such file or folder"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
