@@ -213,8 +213,6 @@ impl Translator<'_> {
             let _ = writeln!(if c.is_action() { &mut *step } else { &mut *base }, "% {} {}", kind_name(c.kind), describe(c, self));
             match c.kind {
                 ConstKind::Rigid => {
-                    // Free, once: any value, unless a law causes one.
-                    let _ = writeln!(base, "{{ r({term},V) : sort({dom},V) }}{guard}.");
                     let _ = writeln!(base, "{}", self.unique(&format!("r({term},V)"), &dom, &comma));
                 }
                 ConstKind::SimpleFluent | ConstKind::InertialFluent | ConstKind::AdditiveFluent => {

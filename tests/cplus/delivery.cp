@@ -1,5 +1,5 @@
 % Delivery: attributes of actions, explicit and bare-sort rigid constants, an sdFluent with a
-% default, a simpleFluent over `box+none`, `constraint … after`, `always`, a nonexecutable
+% default, rigid constants made free by `exogenous` laws, a simpleFluent over `box+none`, `constraint … after`, `always`, a nonexecutable
 % conjunction of actions with term order in `where`, and a constant-to-constant condition.
 %
 % Derivation: carry(X) moves X to its destination attribute dest(X), which is none exactly
@@ -42,6 +42,8 @@ caused last=X after carry(X).
 caused last=none after -carry(x) & -carry(y).
 caused together if at(x)=at(y).
 default -together.
+exogenous home.
+exogenous fragile(X).
 
 :- query label :: 0; maxstep :: 1;
   0: at(x)=a & at(y)=a & home=b & -fragile(x) & -fragile(y);

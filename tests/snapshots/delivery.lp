@@ -14,16 +14,18 @@ sort(with_none(box),X) :- sort(box,X). sort(with_none(box),none).
 % sdFluent together
 :- #count { V : h(together,V,0), sort(boolean,V) } != 1.
 % rigid home
-{ r(home,V) : sort(place,V) }.
 :- #count { V : r(home,V), sort(place,V) } != 1.
 % rigid fragile(box)
-{ r(fragile(X1),V) : sort(boolean,V) } :- sort(box,X1).
 :- sort(box,X1), #count { V : r(fragile(X1),V), sort(boolean,V) } != 1.
 % delivery.cp:43:1: caused together if at(x)=at(y).
 h(together,true,0) :- sort(place,Q'6), not not h(at(y),Q'6,0), not not h(at(x),Q'6,0).
 % delivery.cp:44:1: default -together.
 { h(together,false,0) }.
-% query 0 at delivery.cp:47:3
+% delivery.cp:45:1: exogenous home.
+{ r(home,V'1) } :- sort(place,V'1).
+% delivery.cp:46:1: exogenous fragile(X).
+{ r(fragile(X),V'2) } :- sort(boolean,V'2), sort(box,X).
+% query 0 at delivery.cp:49:3
 aux9 :- not h(at(x),a,0).
 aux9 :- not h(at(y),a,0).
 aux9 :- not r(home,b).
@@ -64,7 +66,7 @@ h(together,true,t) :- sort(place,Q'8), not not h(at(y),Q'8,t), not not h(at(x),Q
 
 #program check(t).
 #external query(t).
-% query 0 at delivery.cp:46:4
+% query 0 at delivery.cp:48:4
 aux10(t) :- not h(at(x),b,t).
 aux10(t) :- not h(at(y),a,t).
 :- query(t), aux10(t).
