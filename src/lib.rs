@@ -12,3 +12,4 @@ pub mod diag;
 pub mod oracle;
 pub mod perception;
 pub mod solve;
+pub mod workbench;

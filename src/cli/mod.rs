@@ -6,6 +6,7 @@ mod bench_cplus;
 mod compare;
 mod perceive;
 mod solve;
+mod test;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -34,6 +35,8 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Run domains against their expected answers (expected.json or `% expect` comments).
+    Test(test::TestArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -45,6 +48,7 @@ pub fn run() -> ExitCode {
         Command::Solve(a) => return solve::run_solve(a),
         Command::Translate(a) => return solve::run_translate(a),
         Command::Compare(a) => return compare::run(a),
+        Command::Test(a) => return test::run(a),
         Command::Perceive(args) => perceive::run(args),
         Command::Bench(target) => bench::run(target),
     };
