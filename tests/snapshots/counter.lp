@@ -8,7 +8,7 @@ sort(unit,1..2).
 % additiveFluent level
 1 { h(level,V,0) : sort(amount,V) } 1.
 % counter.cp:35:1: impossible level=M where abs(M-2)//2 = 1.
- :- sort(amount,M), h(level,M,0), (|(M-2)|/2) = 1.
+ :- h(level,M,0), (|(M-2)|/2) = 1, sort(amount,M).
 % query 0 at counter.cp:37:36
 :- not h(level,1,0).
 
@@ -23,15 +23,15 @@ h(level,V+S,t) :- h(level,V,t-1), S = #sum { N,Id : contrib(level,N,Id,t-1) }, s
 % exogenousAction take
 1 { o(take,V,t-1) : sort(boolean,V) } 1.
 % counter.cp:31:1: put(U) increments level by U.
-contrib(level,U,law1(U),t-1) :- sort(unit,U), o(put(U),true,t-1).
+contrib(level,U,law1(U),t-1) :- o(put(U),true,t-1), sort(unit,U).
 % counter.cp:32:1: bonus increments level by 1.
 contrib(level,1,law2,t-1) :- o(bonus,true,t-1).
 % counter.cp:33:1: take decrements level by 1.
 contrib(level,-(1),law3,t-1) :- o(take,true,t-1).
 % counter.cp:34:1: nonexecutable take if level=M where M mod 2 = 1.
- :- sort(amount,M), o(take,true,t-1), h(level,M,t-1), (M\2) = 1.
+ :- o(take,true,t-1), h(level,M,t-1), (M\2) = 1, sort(amount,M).
 % counter.cp:35:1: impossible level=M where abs(M-2)//2 = 1.
- :- sort(amount,M), h(level,M,t), (|(M-2)|/2) = 1.
+ :- h(level,M,t), (|(M-2)|/2) = 1, sort(amount,M).
 
 #program check(t).
 #external query(t).

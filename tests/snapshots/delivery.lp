@@ -18,7 +18,7 @@ sort(with_none(box),X) :- sort(box,X). sort(with_none(box),none).
 % rigid fragile(box)
 :- sort(box,X1), #count { V : r(fragile(X1),V), sort(boolean,V) } != 1.
 % delivery.cp:43:1: caused together if at(x)=at(y).
-h(together,true,0) :- sort(place,Q'6), not not h(at(y),Q'6,0), not not h(at(x),Q'6,0).
+h(together,true,0) :- h(at(y),Q'6,0), h(at(x),Q'6,0), sort(place,Q'6).
 % delivery.cp:44:1: default -together.
 { h(together,false,0) }.
 % delivery.cp:45:1: exogenous home.
@@ -46,21 +46,21 @@ sort(step,t). sort(astep,t-1).
 :- sort(box,X1), o(dest(X1),none,t-1), o(carry(X1),true,t-1).
 :- sort(box,X1), o(dest(X1),V,t-1), V != none, o(carry(X1),false,t-1).
 % delivery.cp:36:1: carry(X) causes at(X)=P if dest(X)=P.
-h(at(X),P,t) :- sort(place,P), sort(box,X), o(carry(X),true,t-1), o(dest(X),P,t-1).
+h(at(X),P,t) :- o(carry(X),true,t-1), o(dest(X),P,t-1), sort(place,P), sort(box,X).
 % delivery.cp:37:1: nonexecutable carry(X) if at(X)=P & dest(X)=P.
- :- sort(place,P), sort(box,X), o(carry(X),true,t-1), h(at(X),P,t-1), o(dest(X),P,t-1).
+ :- o(carry(X),true,t-1), h(at(X),P,t-1), o(dest(X),P,t-1), sort(place,P), sort(box,X).
 % delivery.cp:38:1: nonexecutable carry(X) & carry(X1) where X @< X1.
- :- sort(box,X), sort(box,X1), o(carry(X),true,t-1), o(carry(X1),true,t-1), X < X1.
+ :- o(carry(X),true,t-1), o(carry(X1),true,t-1), X < X1, sort(box,X), sort(box,X1).
 % delivery.cp:39:1: always carry(X) ->> at(X)\=home.
- :- sort(box,X), o(carry(X),true,t-1), sort(place,Q'2), r(home,Q'2), h(at(X),Q'2,t-1).
+ :- o(carry(X),true,t-1), r(home,Q'2), h(at(X),Q'2,t-1), sort(place,Q'2), sort(box,X).
 % delivery.cp:40:1: constraint at(X)\=home after fragile(X) & carry(X).
- :- sort(box,X), r(fragile(X),true), o(carry(X),true,t-1), sort(place,Q'4), r(home,Q'4), h(at(X),Q'4,t).
+ :- r(fragile(X),true), o(carry(X),true,t-1), r(home,Q'4), h(at(X),Q'4,t), sort(place,Q'4), sort(box,X).
 % delivery.cp:41:1: caused last=X after carry(X).
-h(last,X,t) :- sort(box,X), o(carry(X),true,t-1).
+h(last,X,t) :- o(carry(X),true,t-1), sort(box,X).
 % delivery.cp:42:1: caused last=none after -carry(x) & -carry(y).
 h(last,none,t) :- o(carry(x),false,t-1), o(carry(y),false,t-1).
 % delivery.cp:43:1: caused together if at(x)=at(y).
-h(together,true,t) :- sort(place,Q'8), not not h(at(y),Q'8,t), not not h(at(x),Q'8,t).
+h(together,true,t) :- h(at(y),Q'8,t), h(at(x),Q'8,t), sort(place,Q'8).
 % delivery.cp:44:1: default -together.
 { h(together,false,t) }.
 

@@ -30,19 +30,19 @@ sort(step,t). sort(astep,t-1).
 { o(broken,false,t-1) }.
 :- #count { V : o(broken,V,t-1), sort(boolean,V) } != 1.
 % dogs.cp:33:1: inertial fed(D).
-{ h(fed(D),V'1,t) } :- sort(dog,D), sort(boolean,V'1), h(fed(D),V'1,t-1).
+{ h(fed(D),V'1,t) } :- h(fed(D),V'1,t-1), sort(dog,D), sort(boolean,V'1).
 % dogs.cp:34:1: exogenous rain.
 { o(rain,V'2,t-1) } :- sort(boolean,V'2).
 % dogs.cp:35:1: feed(D) causes fed(D) unless broken.
-h(fed(D),true,t) :- sort(dog,D), o(feed(D),true,t-1), o(broken,false,t-1).
+h(fed(D),true,t) :- o(feed(D),true,t-1), o(broken,false,t-1), sort(dog,D).
 % dogs.cp:36:1: caused broken if feed(rex) & feed(fido).
-o(broken,true,t-1) :- not not o(feed(rex),true,t-1), not not o(feed(fido),true,t-1).
+o(broken,true,t-1) :- o(feed(rex),true,t-1), o(feed(fido),true,t-1).
 % dogs.cp:37:1: rain may cause wet(D).
-{ h(wet(D),true,t) } :- sort(dog,D), o(rain,true,t-1).
+{ h(wet(D),true,t) } :- o(rain,true,t-1), sort(dog,D).
 % dogs.cp:38:1: default -bark(D).
 { o(bark(D),false,t-1) } :- sort(dog,D).
 % dogs.cp:39:1: possibly caused bark(D) if -fed(D).
-{ o(bark(D),true,t-1) } :- sort(dog,D), not not h(fed(D),false,t-1).
+{ o(bark(D),true,t-1) } :- h(fed(D),false,t-1), sort(dog,D).
 
 #program check(t).
 #external query(t).

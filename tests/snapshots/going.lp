@@ -17,11 +17,11 @@ sort(step,t). sort(astep,t-1).
 % exogenousAction go(location)
 1 { o(go(X1),V,t-1) : sort(boolean,V) } 1 :- sort(location,X1).
 % going:17:1: go(L) causes loc(jack)=L.
-h(loc(jack),L,t) :- sort(location,L), o(go(L),true,t-1).
+h(loc(jack),L,t) :- o(go(L),true,t-1), sort(location,L).
 % going:18:1: go(L) may cause loc(car)=L if loc(car)=loc(jack).
-{ h(loc(car),L,t) } :- sort(location,L), o(go(L),true,t-1), sort(location,Q'2), h(loc(jack),Q'2,t-1), h(loc(car),Q'2,t-1).
+{ h(loc(car),L,t) } :- o(go(L),true,t-1), h(loc(jack),Q'2,t-1), h(loc(car),Q'2,t-1), sort(location,L), sort(location,Q'2).
 % going:19:1: nonexecutable go(L) if loc(jack)=L.
- :- sort(location,L), o(go(L),true,t-1), h(loc(jack),L,t-1).
+ :- o(go(L),true,t-1), h(loc(jack),L,t-1), sort(location,L).
 
 #program check(t).
 #external query(t).

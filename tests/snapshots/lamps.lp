@@ -25,9 +25,9 @@ sort(step,t). sort(astep,t-1).
 % noconcurrency
 :- #count { toggle(X1),true : o(toggle(X1),true,t-1), sort(lamp,X1) } > 1.
 % lamps.cp:34:1: toggle(L) causes on(L) if -on(L).
-h(on(L),true,t) :- sort(lamp,L), o(toggle(L),true,t-1), h(on(L),false,t-1).
+h(on(L),true,t) :- o(toggle(L),true,t-1), h(on(L),false,t-1), sort(lamp,L).
 % lamps.cp:35:1: toggle(L) causes -on(L) if on(L).
-h(on(L),false,t) :- sort(lamp,L), o(toggle(L),true,t-1), h(on(L),true,t-1).
+h(on(L),false,t) :- o(toggle(L),true,t-1), h(on(L),true,t-1), sort(lamp,L).
 % lamps.cp:36:1: caused on(p).
 h(on(p),true,t).
 
