@@ -37,3 +37,13 @@ fn a_wrong_encoding_is_caught_with_a_witness_plan() {
     assert_eq!(v["equivalent"], false, "{v}");
     assert!(v["only_in_b"].is_object(), "the extra plan is shown: {v}");
 }
+
+#[test]
+fn cplus_and_hand_written_hanoi_are_equivalent() {
+    let v = compare("encodings/hanoi.cp", "encodings/hanoi.lp", &[]);
+    assert_eq!(v["equivalent"], true, "{v}");
+    assert_eq!(v["a"]["maxstep"], 7);
+    let v = compare("encodings/hanoi.cp", "encodings/hanoi.lp", &["--maxstep", "9"]);
+    assert_eq!(v["equivalent"], true, "{v}");
+    assert_eq!(v["a"]["model_count"], 95);
+}
