@@ -227,7 +227,7 @@ impl Translator<'_> {
 
     /// Existence and uniqueness of values, and the free choices each kind of constant has.
     fn constant_rules(&mut self, base: &mut String, step: &mut String) {
-        for (id, c) in self.desc.constants.iter().enumerate() {
+        for c in &self.desc.constants {
             let vars: Vec<String> = (1..=c.args.len()).map(|i| format!("X{i}")).collect();
             let term = if vars.is_empty() { c.name.clone() } else { format!("{}({})", c.name, vars.join(",")) };
             let bind: Vec<String> = c.args.iter().zip(&vars).map(|(d, v)| format!("sort({},{v})", self.domain(*d))).collect();
@@ -286,7 +286,6 @@ impl Translator<'_> {
                     let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,§-1)"), &dom, &comma));
                 }
             }
-            let _ = id;
         }
     }
 
@@ -341,8 +340,6 @@ impl Translator<'_> {
         let header = format!("% {}: {}", self.sources.locate(law.span), one_line(self.sources.text(law.span)));
         match &law.body {
             LawBody::Increment { action, target, amount, cond } => {
-                let target_is_action = self.desc.constants[target.id].is_action();
-                let _ = target_is_action;
                 let times = Times { state: "§-1".into(), horizon: "§".into() };
                 let mut out = Out { rules: Vec::new(), part: Part::Step };
                 let mut body = Vec::new();
