@@ -64,6 +64,8 @@ pub struct Stats {
     pub conflicts: u64,
     pub oracle_calls: usize,
     pub oracle_cache_hits: usize,
+    /// clingo's own statistics tree after the last solve call (`--stats` prints it).
+    pub clingo: Option<serde_json::Value>,
 }
 
 #[derive(Clone, Debug)]
@@ -364,11 +366,38 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
 fn read_stats(ctl: &Ctl, stats: &mut Stats) {
     let Ok(s) = ctl.statistics() else { return };
     let Ok(root) = s.root() else { return };
+    stats.clingo = statistics_tree(s, root, 0);
     let get = |path: &str| s.map_at(root, path).and_then(|k| s.value_get(k)).unwrap_or(0.0) as u64;
     stats.choices += get("solving.solvers.choices");
     stats.conflicts += get("solving.solvers.conflicts");
     stats.atoms = stats.atoms.max(get("problem.lp.atoms"));
     stats.rules = stats.rules.max(get("problem.lp.rules"));
+}
+
+/// clingo's statistics (maps, arrays, values) as JSON.
+fn statistics_tree(s: &clingo::Statistics, key: u64, depth: usize) -> Option<serde_json::Value> {
+    use clingo::StatisticsType;
+    if depth > 16 {
+        return None;
+    }
+    Some(match s.statistics_type(key).ok()? {
+        StatisticsType::Value => serde_json::json!(s.value_get(key).ok()?),
+        StatisticsType::Array => {
+            let n = s.array_size(key).ok()?;
+            serde_json::Value::Array((0..n).filter_map(|i| statistics_tree(s, s.array_at(key, i).ok()?, depth + 1)).collect())
+        }
+        StatisticsType::Map => {
+            let mut m = serde_json::Map::new();
+            for i in 0..s.map_size(key).ok()? {
+                let name = s.map_subkey_name(key, i).ok()?.to_string();
+                if let Some(v) = s.map_at(key, &name).ok().and_then(|k| statistics_tree(s, k, depth + 1)) {
+                    m.insert(name, v);
+                }
+            }
+            serde_json::Value::Object(m)
+        }
+        StatisticsType::Empty => serde_json::Value::Null,
+    })
 }
 
 /// Turns model symbols back into C+ atoms: a constant whose value is `true` prints by name,

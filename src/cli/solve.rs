@@ -65,7 +65,7 @@ pub struct SolveArgs {
     /// Give up after this many seconds; the result is UNKNOWN.
     #[arg(long)]
     pub timeout: Option<f64>,
-    /// Print solver statistics (text format; JSON always has them).
+    /// Print solver statistics (text); in JSON, add clingo's whole statistics tree.
     #[arg(long)]
     pub stats: bool,
     /// Options passed to clingo, e.g. "--heuristic=Domain -t 2".
@@ -184,7 +184,13 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     answer.stats.total_s = start.elapsed().as_secs_f64();
     let _printing = PRINTED.lock().map(|mut done| *done = true);
     match args.format {
-        Format::Json => println!("{}", answer_json(&query.label, &answer)),
+        Format::Json => {
+            let mut v = answer_json(&query.label, &answer);
+            if args.stats {
+                v["stats"]["clingo"] = answer.stats.clingo.clone().unwrap_or_default();
+            }
+            println!("{v}");
+        }
         Format::Text => print_text(&query.label, &answer, args.stats),
     }
     if answer.outcome == Outcome::Unknown { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
