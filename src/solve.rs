@@ -453,3 +453,105 @@ impl Decoder {
         History { states: render(states), actions: render(actions) }
     }
 }
+
+/// The ground program of a horizon, as readable rules, for `--dump-ground`: grounds `base`,
+/// `step(1..=horizon)` and `check(horizon)`, and prints what the grounder passes to the
+/// solver. Shown atoms print by name, the others (sorts, auxiliaries) as `#aux<n>`.
+pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
+    let obs = Rc::new(RefCell::new(Observed::default()));
+    let ctx = DumpCtx { non: Non, observer: Recorder(obs.clone()), functions: Handler(None) };
+    // A control with an observer is never freed by the crate (B1); this runs once per process.
+    let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
+    ctl.add("base", &[], &program.base)?;
+    ctl.add("step", &[program.param.as_str()], &program.step)?;
+    ctl.add("check", &[program.param.as_str()], &program.check)?;
+    ctl.ground(&[Part::new("base", vec![])?])?;
+    for t in 1..=horizon {
+        ctl.ground(&[Part::new("step", vec![Symbol::create_number(t as i32)])?])?;
+    }
+    ctl.ground(&[Part::new("check", vec![Symbol::create_number(horizon as i32)])?])?;
+    let o = obs.borrow();
+    let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("#aux{a}"));
+    let lit = |l: i32| if l > 0 { name(l as u32) } else { format!("not {}", name((-l) as u32)) };
+    let mut out: String = o.facts.iter().map(|f| format!("{f}.\n")).collect();
+    for (choice, head, body) in &o.rules {
+        let head: Vec<String> = head.iter().map(|&a| name(a)).collect();
+        let head = if *choice { format!("{{ {} }}", head.join("; ")) } else { head.join(" | ") };
+        let body: Vec<String> = body.iter().map(|&l| lit(l)).collect();
+        match (head.is_empty(), body.is_empty()) {
+            (_, true) => out.push_str(&format!("{head}.\n")),
+            (true, false) => out.push_str(&format!(":- {}.\n", body.join(", "))),
+            (false, false) => out.push_str(&format!("{head} :- {}.\n", body.join(", "))),
+        }
+    }
+    for (choice, head, bound, body) in &o.weight_rules {
+        let head: Vec<String> = head.iter().map(|&a| name(a)).collect();
+        let head = if *choice { format!("{{ {} }}", head.join("; ")) } else { head.join(" | ") };
+        let elems: Vec<String> = body.iter().map(|&(l, w)| format!("{w}: {}", lit(l))).collect();
+        out.push_str(&format!("{head} :- {bound} <= #sum {{ {} }}.\n", elems.join("; ")));
+    }
+    Ok(out)
+}
+
+#[derive(Default)]
+struct Observed {
+    facts: Vec<String>,
+    names: HashMap<u32, String>,
+    rules: Vec<(bool, Vec<u32>, Vec<i32>)>,
+    weight_rules: Vec<(bool, Vec<u32>, i32, Vec<(i32, i32)>)>,
+}
+
+struct Recorder(Rc<RefCell<Observed>>);
+
+fn atom_id(a: &clingo::Atom) -> u32 {
+    clingo::SolverLiteral::from(*a).get_integer() as u32
+}
+
+impl clingo::GroundProgramObserver for Recorder {
+    fn rule(&mut self, choice: bool, head: &[clingo::Atom], body: &[clingo::SolverLiteral]) -> bool {
+        let head = head.iter().map(atom_id).collect();
+        self.0.borrow_mut().rules.push((choice, head, body.iter().map(|l| l.get_integer()).collect()));
+        true
+    }
+    fn weight_rule(&mut self, choice: bool, head: &[clingo::Atom], lower_bound: i32, body: &[clingo::WeightedLiteral]) -> bool {
+        let head = head.iter().map(atom_id).collect();
+        let body = body.iter().map(|w| (w.literal().get_integer(), w.weight())).collect();
+        self.0.borrow_mut().weight_rules.push((choice, head, lower_bound, body));
+        true
+    }
+    fn output_atom(&mut self, symbol: Symbol, atom: clingo::Atom) -> bool {
+        let mut o = self.0.borrow_mut();
+        match atom_id(&atom) {
+            0 => o.facts.push(symbol.to_string()), // a shown fact has no solver atom
+            id => {
+                o.names.insert(id, symbol.to_string());
+            }
+        }
+        true
+    }
+}
+
+struct DumpCtx {
+    non: Non,
+    observer: Recorder,
+    functions: Handler,
+}
+
+impl ControlCtx for DumpCtx {
+    type L = Non;
+    type P = Non;
+    type O = Recorder;
+    type F = Handler;
+    fn logger(&mut self) -> (&mut Non, u32) {
+        (&mut self.non, 0)
+    }
+    fn propagator(&mut self) -> (&mut Non, bool) {
+        (&mut self.non, false)
+    }
+    fn observer(&mut self) -> (&mut Recorder, bool) {
+        (&mut self.observer, false)
+    }
+    fn function_handler(&mut self) -> &mut Handler {
+        &mut self.functions
+    }
+}

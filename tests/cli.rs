@@ -79,3 +79,14 @@ fn bad_input_is_located_and_exits_1() {
     assert_eq!(code, 1);
     assert!(err.contains("no query with label 9"), "{err}");
 }
+
+#[test]
+fn dump_ground_writes_the_ground_program() {
+    let path = std::env::temp_dir().join(format!("causeway-ground-{}.lp", std::process::id()));
+    let (code, _, err) = causeway(&["solve", "encodings/hanoi.cp", "--dump-ground", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let _ = std::fs::remove_file(&path);
+    assert!(text.contains("h(on(3),p1,0)."), "the initial state is a fact");
+    assert!(text.contains("h(on(1),1,1) :- o(move(1,1),true,0)."), "{}", &text[..text.len().min(2000)]);
+}

@@ -68,6 +68,9 @@ pub struct SolveArgs {
     /// Print solver statistics (text); in JSON, add clingo's whole statistics tree.
     #[arg(long)]
     pub stats: bool,
+    /// Write the ground program of the answer's horizon (or the last one tried) to this file.
+    #[arg(long, value_name = "FILE")]
+    pub dump_ground: Option<PathBuf>,
     /// Options passed to clingo, e.g. "--heuristic=Domain -t 2".
     #[arg(long, allow_hyphen_values = true)]
     pub solver_args: Option<String>,
@@ -182,6 +185,16 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     };
     answer.stats.translate_s = p.translate_s;
     answer.stats.total_s = start.elapsed().as_secs_f64();
+    if let Some(path) = &args.dump_ground {
+        let horizon = answer.maxstep.or(answer.tried.last().copied()).unwrap_or(0);
+        let written = crate::solve::ground_program(&p.program, horizon)
+            .map_err(|e| e.to_string())
+            .and_then(|text| std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display())));
+        if let Err(e) = written {
+            eprintln!("causeway: cannot dump the ground program: {e}");
+            return ExitCode::from(EXIT_INTERNAL);
+        }
+    }
     let _printing = PRINTED.lock().map(|mut done| *done = true);
     match args.format {
         Format::Json => {
