@@ -184,15 +184,18 @@ pub fn to_value(s: Symbol) -> Option<Value> {
     }
 }
 
-struct Ctx {
+/// What a control carries besides the program: @-functions, and an observer of the ground
+/// program (only `--dump-ground` has a real one).
+struct Ctx<O: clingo::GroundProgramObserver = Non> {
     non: Non,
+    observer: O,
     functions: Handler,
 }
 
-impl ControlCtx for Ctx {
+impl<O: clingo::GroundProgramObserver> ControlCtx for Ctx<O> {
     type L = Non;
     type P = Non;
-    type O = Non;
+    type O = O;
     type F = Handler;
     fn logger(&mut self) -> (&mut Non, u32) {
         (&mut self.non, 0)
@@ -200,8 +203,8 @@ impl ControlCtx for Ctx {
     fn propagator(&mut self) -> (&mut Non, bool) {
         (&mut self.non, false)
     }
-    fn observer(&mut self) -> (&mut Non, bool) {
-        (&mut self.non, false)
+    fn observer(&mut self) -> (&mut O, bool) {
+        (&mut self.observer, false)
     }
     fn function_handler(&mut self) -> &mut Handler {
         &mut self.functions
@@ -239,7 +242,7 @@ pub fn solve_program(
     }
     args.extend(opts.solver_args.iter().cloned());
     let ctl: Control = clingo::control(args)?;
-    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler(oracle.clone()) });
+    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, observer: Non, functions: Handler(oracle.clone()) });
     ctl.add("base", &[], &program.base)?;
     ctl.add("step", &[program.param.as_str()], &program.step)?;
     ctl.add("check", &[program.param.as_str()], &program.check)?;
@@ -459,7 +462,7 @@ impl Decoder {
 /// solver. Shown atoms print by name, the others (sorts, auxiliaries) as `#aux<n>`.
 pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
     let obs = Rc::new(RefCell::new(Observed::default()));
-    let ctx = DumpCtx { non: Non, observer: Recorder(obs.clone()), functions: Handler(None) };
+    let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), functions: Handler(None) };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
     let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
     ctl.add("base", &[], &program.base)?;
@@ -528,30 +531,5 @@ impl clingo::GroundProgramObserver for Recorder {
             }
         }
         true
-    }
-}
-
-struct DumpCtx {
-    non: Non,
-    observer: Recorder,
-    functions: Handler,
-}
-
-impl ControlCtx for DumpCtx {
-    type L = Non;
-    type P = Non;
-    type O = Recorder;
-    type F = Handler;
-    fn logger(&mut self) -> (&mut Non, u32) {
-        (&mut self.non, 0)
-    }
-    fn propagator(&mut self) -> (&mut Non, bool) {
-        (&mut self.non, false)
-    }
-    fn observer(&mut self) -> (&mut Recorder, bool) {
-        (&mut self.observer, false)
-    }
-    fn function_handler(&mut self) -> &mut Handler {
-        &mut self.functions
     }
 }

@@ -866,15 +866,7 @@ impl<'a> Checker<'a> {
         if kind_var(self, a) || kind_var(self, b) {
             let x = self.constant_name(a, sc)?;
             let y = self.constant_name(b, sc)?;
-            let cmp = match op {
-                BinOp::Eq => Cmp::Eq,
-                BinOp::Neq => Cmp::Neq,
-                BinOp::Lt | BinOp::TermLt => Cmp::Lt,
-                BinOp::Gt | BinOp::TermGt => Cmp::Gt,
-                BinOp::Le | BinOp::TermLe => Cmp::Le,
-                _ => Cmp::Ge,
-            };
-            return Some(Formula::Cmp(cmp, x, y));
+            return Some(Formula::Cmp(cmp_of(op), x, y));
         }
         let is_const = |c: &Self, e: &Expr| e.as_app().is_some_and(|(n, args)| c.const_ids.contains_key(&(n.to_string(), args.len())));
         if matches!(op, BinOp::Eq | BinOp::Neq) && (is_const(self, a) || is_const(self, b)) {
@@ -887,15 +879,7 @@ impl<'a> Checker<'a> {
         }
         let x = self.term(a, None, sc)?;
         let y = self.term(b, None, sc)?;
-        let cmp = match op {
-            BinOp::Eq => Cmp::Eq,
-            BinOp::Neq => Cmp::Neq,
-            BinOp::Lt | BinOp::TermLt => Cmp::Lt,
-            BinOp::Gt | BinOp::TermGt => Cmp::Gt,
-            BinOp::Le | BinOp::TermLe => Cmp::Le,
-            _ => Cmp::Ge,
-        };
-        Some(Formula::Cmp(cmp, x, y))
+        Some(Formula::Cmp(cmp_of(op), x, y))
     }
 
     /// A constant application as a term naming the constant (not its value).
@@ -1076,6 +1060,18 @@ enum Relation {
     Within,
     Overlap,
     Disjoint,
+}
+
+/// Term order (`@<`) is gringo's order of symbols, which compares numbers numerically.
+fn cmp_of(op: BinOp) -> Cmp {
+    match op {
+        BinOp::Eq => Cmp::Eq,
+        BinOp::Neq => Cmp::Neq,
+        BinOp::Lt | BinOp::TermLt => Cmp::Lt,
+        BinOp::Gt | BinOp::TermGt => Cmp::Gt,
+        BinOp::Le | BinOp::TermLe => Cmp::Le,
+        _ => Cmp::Ge,
+    }
 }
 
 fn and(a: Formula, b: Formula) -> Formula {
