@@ -10,4 +10,5 @@ pub mod cplus;
 pub mod diag;
 pub mod oracle;
 pub mod perception;
+pub mod planning;
 pub mod solve;

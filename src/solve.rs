@@ -10,7 +10,7 @@ use crate::cplus::translate::Program;
 use crate::oracle::{Oracle, Value};
 use clingo::{
     ClingoError, Control, ControlCtx, ExternalError, FunctionHandler, GenericControl, Part, ShowType, SolveMode,
-    SolveResult, Symbol, SymbolType, TruthValue, defaults::Non,
+    Symbol, SymbolType, TruthValue, defaults::Non,
 };
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -76,6 +76,10 @@ pub struct Answer {
     pub models: Vec<History>,
     /// Every model at that length was enumerated.
     pub exhausted: bool,
+    /// Models a [`Search`] rejected.
+    pub rejected: usize,
+    /// `solve()` calls made on the Control.
+    pub solver_calls: usize,
     pub stats: Stats,
 }
 
@@ -208,6 +212,47 @@ impl ControlCtx for Ctx {
 
 type Ctl = GenericControl<Ctx>;
 
+/// What a [`Search`] makes of one model.
+pub enum Verdict {
+    /// Keep it: it counts towards the models wanted.
+    Accept,
+    /// Drop it and add the clause "not all of these actions" for the rest of this solve call;
+    /// actions are given as [`History::actions`] renders them, with their transition (an
+    /// empty list drops the model only).
+    Reject(Vec<(String, u32)>),
+    /// Drop it, end this solve call, add the rules [`Search::learned`] returns and solve the
+    /// same length again.
+    Replan,
+    /// End the whole search now (the hook cannot go on); the answer is `Unknown`.
+    Stop,
+}
+
+/// A per-model hook on the enumeration: accepts or rejects models as they come and may learn
+/// rules between solve calls. Plain `solve` accepts every model.
+pub trait Search {
+    /// Judge one model of length `horizon`.
+    fn on_model(&mut self, history: &History, horizon: u32) -> Verdict;
+    /// Rules learned since the last call, each an ASP program over the step constant `param`;
+    /// every rule is grounded for each step so far and for every later step.
+    fn learned(&mut self, _param: &str) -> Vec<String> {
+        Vec::new()
+    }
+    /// Try the next length when this many models were accepted in all and the current
+    /// length is exhausted.
+    fn longer(&self, _accepted: usize) -> bool {
+        false
+    }
+}
+
+/// Accept everything: the search behind [`solve`].
+struct AcceptAll;
+
+impl Search for AcceptAll {
+    fn on_model(&mut self, _: &History, _: u32) -> Verdict {
+        Verdict::Accept
+    }
+}
+
 /// Solve one query of a translated description.
 pub fn solve(
     desc: &Description,
@@ -215,13 +260,26 @@ pub fn solve(
     opts: &SolveOptions,
     oracle: Option<Rc<RefCell<OracleCalls>>>,
 ) -> Result<Answer, SolveError> {
+    search(desc, program, opts, oracle, &mut AcceptAll)
+}
+
+/// Solve one query, letting `hook` judge every model: lengths shortest first, until
+/// `opts.models` models are accepted (0 = all at the first length with any), the range ends,
+/// or the timeout.
+pub fn search(
+    desc: &Description,
+    program: &Program,
+    opts: &SolveOptions,
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    hook: &mut dyn Search,
+) -> Result<Answer, SolveError> {
     let start = Instant::now();
     let deadline = opts.timeout.map(|d| start + d);
-    let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), opts.models.to_string()];
-    if opts.models != 1 {
-        // Count histories, not answer sets: auxiliary atoms must never multiply models.
-        args.push("--project=show".into());
-    }
+    // Enumerate everything and count accepted models here: clingo's own limit would count
+    // rejected models too.
+    let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), "0".to_string()];
+    // Count histories, not answer sets: auxiliary atoms must never multiply models.
+    args.push("--project=show".into());
     args.extend(opts.solver_args.iter().cloned());
     let ctl: Control = clingo::control(args)?;
     let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler(oracle.clone()) });
@@ -234,9 +292,9 @@ pub fn solve(
         MaxStep::Range(a, b) => (a, b),
     };
     let decoder = Decoder::new(desc);
-    let mut stats = Stats::default();
-    let mut tried = Vec::new();
+    let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new() };
     let mut t: u32 = 0;
+    let mut last_sat: Option<u32> = None;
     loop {
         let n = Symbol::create_number(t as i32);
         if t > 0 {
@@ -245,61 +303,133 @@ pub fn solve(
             }
         }
         let first = if t == 0 { Part::new("base", vec![])? } else { Part::new("step", vec![n])? };
-        let g0 = Instant::now();
-        ctl.ground(&[first, Part::new("check", vec![n])?])?;
-        stats.ground_s += g0.elapsed().as_secs_f64();
-        if let Some(o) = &oracle {
-            if let Some(e) = o.borrow().error.clone() {
-                return Err(SolveError::Oracle(e));
-            }
+        let mut parts = vec![first, Part::new("check", vec![n])?];
+        for name in &run.learned {
+            parts.push(Part::new(name, vec![n])?);
         }
+        let g0 = Instant::now();
+        ctl.ground(&parts)?;
+        run.stats.ground_s += g0.elapsed().as_secs_f64();
+        oracle_error(&oracle)?;
         let timed_out = deadline.is_some_and(|d| Instant::now() >= d);
         if t >= imin && !timed_out {
-            tried.push(t);
+            run.tried.push(t);
             if let Some(l) = query_literal(&ctl, t)? {
                 ctl.assign_external(l, TruthValue::True)?;
             }
-            let s0 = Instant::now();
-            let (result, models, interrupted, c) = enumerate(ctl, &decoder, t, deadline)?;
+            let (c, end) = solve_length(ctl, &decoder, t, deadline, opts.models, hook, &mut run, program, &oracle)?;
             ctl = c;
-            stats.solve_s += s0.elapsed().as_secs_f64();
-            read_stats(&ctl, &mut stats);
-            if interrupted {
-                return Ok(finish(Outcome::Unknown, None, tried, models, false, stats, start, &oracle));
-            }
-            if result.contains(SolveResult::SATISFIABLE) {
-                let exhausted = result.contains(SolveResult::EXHAUSTED);
-                return Ok(finish(Outcome::Satisfiable, Some(t), tried, models, exhausted, stats, start, &oracle));
+            read_stats(&ctl, &mut run.stats);
+            match end {
+                LengthEnd::Interrupted | LengthEnd::Stopped => return Ok(run.finish(Outcome::Unknown, last_sat, false, start, &oracle)),
+                LengthEnd::Enough => return Ok(run.finish(Outcome::Satisfiable, Some(t), false, start, &oracle)),
+                LengthEnd::Exhausted { sat } => {
+                    if sat {
+                        last_sat = Some(t);
+                    }
+                    let done = (opts.models == 0 || !hook.longer(run.models.len())) && !run.models.is_empty();
+                    let at_end = imax.is_some_and(|m| t >= m);
+                    if done || (at_end && !run.models.is_empty()) {
+                        return Ok(run.finish(Outcome::Satisfiable, last_sat, true, start, &oracle));
+                    }
+                }
             }
         }
         if timed_out {
-            return Ok(finish(Outcome::Unknown, None, tried, Vec::new(), false, stats, start, &oracle));
+            return Ok(run.finish(Outcome::Unknown, last_sat, false, start, &oracle));
         }
         if imax.is_some_and(|m| t >= m) {
-            return Ok(finish(Outcome::Unsatisfiable, None, tried, Vec::new(), true, stats, start, &oracle));
+            return Ok(run.finish(Outcome::Unsatisfiable, None, true, start, &oracle));
         }
         t += 1;
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn finish(
-    outcome: Outcome,
-    maxstep: Option<u32>,
+fn oracle_error(oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Result<(), SolveError> {
+    match oracle.as_ref().and_then(|o| o.borrow().error.clone()) {
+        Some(e) => Err(SolveError::Oracle(e)),
+        None => Ok(()),
+    }
+}
+
+/// What one query has produced so far.
+struct Run {
+    stats: Stats,
     tried: Vec<u32>,
     models: Vec<History>,
-    exhausted: bool,
-    mut stats: Stats,
-    start: Instant,
-    oracle: &Option<Rc<RefCell<OracleCalls>>>,
-) -> Answer {
-    stats.total_s = start.elapsed().as_secs_f64();
-    if let Some(o) = oracle {
-        let o = o.borrow();
-        stats.oracle_calls = o.calls;
-        stats.oracle_cache_hits = o.hits;
+    rejected: usize,
+    solver_calls: usize,
+    /// Names of the learned parts, each with the step parameter.
+    learned: Vec<String>,
+}
+
+impl Run {
+    fn finish(self, outcome: Outcome, maxstep: Option<u32>, exhausted: bool, start: Instant, oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Answer {
+        let mut stats = self.stats;
+        stats.total_s = start.elapsed().as_secs_f64();
+        if let Some(o) = oracle {
+            let o = o.borrow();
+            stats.oracle_calls = o.calls;
+            stats.oracle_cache_hits = o.hits;
+        }
+        let maxstep = if outcome == Outcome::Satisfiable { maxstep } else { None };
+        Answer { outcome, maxstep, tried: self.tried, models: self.models, exhausted, rejected: self.rejected, solver_calls: self.solver_calls, stats }
     }
-    Answer { outcome, maxstep, tried, models, exhausted, stats }
+}
+
+enum LengthEnd {
+    /// Enough models accepted.
+    Enough,
+    /// Every model of this length seen; `sat` if there was any.
+    Exhausted { sat: bool },
+    Interrupted,
+    Stopped,
+}
+
+/// Solve one length, as often as the hook asks to replan, adding its learned rules.
+#[allow(clippy::too_many_arguments)]
+fn solve_length(
+    mut ctl: Ctl,
+    decoder: &Decoder,
+    horizon: u32,
+    deadline: Option<Instant>,
+    wanted: usize,
+    hook: &mut dyn Search,
+    run: &mut Run,
+    program: &Program,
+    oracle: &Option<Rc<RefCell<OracleCalls>>>,
+) -> Result<(Ctl, LengthEnd), SolveError> {
+    let mut sat = false;
+    loop {
+        let s0 = Instant::now();
+        run.solver_calls += 1;
+        let (c, end) = enumerate(ctl, decoder, horizon, deadline, wanted, hook, run)?;
+        ctl = c;
+        run.stats.solve_s += s0.elapsed().as_secs_f64();
+        match end {
+            EnumEnd::Replan => {
+                sat = true;
+                let rules = hook.learned(&program.param);
+                let mut parts = Vec::new();
+                for text in rules {
+                    let name = format!("learned_{}", run.learned.len());
+                    ctl.add(&name, &[program.param.as_str()], &text)?;
+                    for t in 0..=horizon {
+                        parts.push(Part::new(&name, vec![Symbol::create_number(t as i32)])?);
+                    }
+                    run.learned.push(name);
+                }
+                let g0 = Instant::now();
+                ctl.ground(&parts)?;
+                run.stats.ground_s += g0.elapsed().as_secs_f64();
+                oracle_error(oracle)?;
+            }
+            EnumEnd::Enough => return Ok((ctl, LengthEnd::Enough)),
+            EnumEnd::Interrupted => return Ok((ctl, LengthEnd::Interrupted)),
+            EnumEnd::Stopped => return Ok((ctl, LengthEnd::Stopped)),
+            EnumEnd::Exhausted { sat: s } => return Ok((ctl, LengthEnd::Exhausted { sat: sat || s })),
+        }
+    }
 }
 
 fn query_literal(ctl: &Ctl, t: u32) -> Result<Option<clingo::SolverLiteral>, ClingoError> {
@@ -313,13 +443,49 @@ fn query_literal(ctl: &Ctl, t: u32) -> Result<Option<clingo::SolverLiteral>, Cli
     Ok(None)
 }
 
-type Enumerated = (SolveResult, Vec<History>, bool, Ctl);
+/// Program literals of the actions that occur, `o(a,true,t)`, by rendering and transition:
+/// the atoms a rejection's clause may name.
+fn action_literals(ctl: &Ctl) -> Result<HashMap<(String, u32), clingo::SolverLiteral>, ClingoError> {
+    let sig = clingo::Signature::new("o", 3, true)?;
+    let mut out = HashMap::new();
+    for a in ctl.symbolic_atoms()?.iter_with_signature(sig)? {
+        let s = a.symbol()?;
+        if let [c, v, t] = s.arguments()?.as_slice() {
+            if v.to_string() == "true" {
+                out.insert((c.to_string(), t.number()? as u32), a.literal()?);
+            }
+        }
+    }
+    Ok(out)
+}
 
-fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant>) -> Result<Enumerated, ClingoError> {
+/// The solve control behind a model, through clingo-sys: `Model::context()` passes a NULL
+/// out-pointer and crashes (clingo-rs bug B3). In C++ the solve control is the model.
+fn solve_control(m: &clingo::Model) -> Option<&mut clingo::SolveControl> {
+    let mut out = std::ptr::null_mut();
+    // SAFETY: `m` is a live model of a running solve call; clingo_model_context only reads it
+    // and writes the out-pointer, which lives as long as the model.
+    let ok = unsafe { clingo_sys::clingo_model_context(m as *const clingo::Model as *const clingo_sys::clingo_model_t, &mut out) };
+    if !ok || out.is_null() {
+        return None;
+    }
+    // SAFETY: `clingo_solve_control_t` is what `SolveControl` wraps (repr transparent).
+    Some(unsafe { &mut *(out as *mut clingo::SolveControl) })
+}
+
+enum EnumEnd {
+    Enough,
+    Exhausted { sat: bool },
+    Replan,
+    Interrupted,
+    Stopped,
+}
+
+fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant>, wanted: usize, hook: &mut dyn Search, run: &mut Run) -> Result<(Ctl, EnumEnd), ClingoError> {
+    let lits = action_literals(&ctl)?;
     let mut h = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
-    let mut models = Vec::new();
-    let mut interrupted = false;
-    loop {
+    let mut sat = false;
+    let end = loop {
         // clingo's wait overflows on huge durations: wait in bounded slices.
         let ready = loop {
             let left = deadline.map_or(Duration::from_secs(3600), |d| d.saturating_duration_since(Instant::now()));
@@ -332,20 +498,42 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
         };
         if !ready {
             h.cancel()?;
-            interrupted = true;
-            break;
+            break EnumEnd::Interrupted;
         }
-        match h.model()? {
-            Some(m) => {
-                models.push(decoder.history(&m.symbols(ShowType::SHOWN)?, horizon));
-                h.resume()?;
+        let Some(m) = h.model()? else { break EnumEnd::Exhausted { sat } };
+        sat = true;
+        let history = decoder.history(&m.symbols(ShowType::SHOWN)?, horizon);
+        match hook.on_model(&history, horizon) {
+            Verdict::Accept => {
+                run.models.push(history);
+                if wanted != 0 && run.models.len() >= wanted {
+                    h.cancel()?;
+                    break EnumEnd::Enough;
+                }
             }
-            None => break,
+            Verdict::Reject(atoms) => {
+                run.rejected += 1;
+                // A nogood over atoms that are not all action atoms cannot be stated here.
+                let clause: Option<Vec<clingo::SolverLiteral>> = atoms.iter().map(|a| lits.get(a).map(|l| l.negate())).collect();
+                if let (Some(clause), Some(sc)) = (clause.filter(|c| !c.is_empty()), solve_control(m)) {
+                    sc.add_clause(&clause)?;
+                }
+            }
+            Verdict::Replan => {
+                run.rejected += 1;
+                h.cancel()?;
+                break EnumEnd::Replan;
+            }
+            Verdict::Stop => {
+                h.cancel()?;
+                break EnumEnd::Stopped;
+            }
         }
-    }
-    let result = h.get()?;
+        h.resume()?;
+    };
+    h.get()?;
     let ctl = h.close()?;
-    Ok((result, models, interrupted, ctl))
+    Ok((ctl, end))
 }
 
 fn read_stats(ctl: &Ctl, stats: &mut Stats) {

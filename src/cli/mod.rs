@@ -3,6 +3,7 @@
 
 mod bench;
 mod perceive;
+mod plan;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +31,8 @@ enum Command {
     Translate(solve::TranslateArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl).
+    Plan(plan::PlanArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -41,6 +44,7 @@ pub fn run() -> ExitCode {
         Command::Solve(a) => return solve::run_solve(a),
         Command::Translate(a) => return solve::run_translate(a),
         Command::Perceive(args) => perceive::run(args),
+        Command::Plan(args) => return plan::run(args),
         Command::Bench(target) => bench::run(target),
     };
     match result {

@@ -1,0 +1,89 @@
+//! `causeway plan`: plan one scene in one integration mode and print the plans and counters.
+
+use super::EXIT_INPUT;
+use super::solve::parse_maxstep;
+use crate::planning::modes::Mode;
+use crate::planning::run::{PlanRequest, plan};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+#[derive(Copy, Clone, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Args, Debug)]
+pub struct PlanArgs {
+    /// Scene file (`scenes/*.toml`).
+    pub scene: PathBuf,
+    /// none, pre, pre-lazy, filt or repl.
+    #[arg(long, default_value = "pre")]
+    pub mode: String,
+    /// Feasible plans wanted.
+    #[arg(long, default_value_t = 1)]
+    pub plans: usize,
+    /// Plan lengths to try, shortest first: `N`, `A..B` or `A..infinity`.
+    #[arg(long, default_value = "0..8")]
+    pub maxstep: String,
+    /// Give up after this many seconds.
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    /// Seed of the simulated camera frame.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Use this domain instead of the built-in encodings/manipulation.cp.
+    #[arg(long)]
+    pub domain: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl PlanArgs {
+    pub fn request(&self) -> Result<PlanRequest, String> {
+        let mode: Mode = self.mode.parse()?;
+        let maxstep = parse_maxstep(&self.maxstep)?;
+        let timeout = match self.timeout {
+            Some(t) if !(t > 0.0 && t.is_finite()) => return Err(format!("--timeout must be a positive number of seconds, got {t}")),
+            t => t.map(Duration::from_secs_f64),
+        };
+        Ok(PlanRequest { scene: self.scene.clone(), mode, plans: self.plans, maxstep, timeout, seed: self.seed, domain: self.domain.clone() })
+    }
+}
+
+pub fn run(args: PlanArgs) -> ExitCode {
+    let report = args.request().and_then(|r| plan(&r));
+    let report = match report {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    };
+    match args.format {
+        Format::Json => println!("{}", serde_json::to_string(&report).unwrap_or_default()),
+        Format::Text => {
+            for (k, p) in report.plans.iter().enumerate() {
+                let verdict = match (p.feasible, p.valid) {
+                    (true, true) => "feasible",
+                    (false, false) => "infeasible",
+                    (true, false) => "feasible per perception, INVALID on true geometry",
+                    (false, true) => "infeasible per perception, valid on true geometry",
+                };
+                let moves: Vec<String> = p.actions.iter().flatten().cloned().collect();
+                println!("plan {}: {}  [{verdict}]", k + 1, moves.join("; "));
+                if let Some(v) = &p.violation {
+                    println!("    {v}");
+                }
+            }
+            let t = &report.times_s;
+            println!(
+                "{} {}: {} {} feasible, {} infeasible; perception queries {}, cache hits {}, solver calls {}, nogoods {}; s: perception {:.3} ground {:.3} solve {:.3} total {:.3}",
+                report.scene, report.mode, report.status, report.feasible, report.infeasible, report.perception_queries, report.cache_hits, report.solver_calls, report.nogoods, t.perception, t.ground, t.solve, t.total
+            );
+        }
+    }
+    if report.timed_out { ExitCode::from(super::EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
+}
