@@ -150,7 +150,13 @@ impl OracleCalls {
     }
 }
 
-struct Handler(Option<Rc<RefCell<OracleCalls>>>);
+/// The grounder's side of the oracle: a cache by clingo symbols in front of [`OracleCalls`],
+/// because gringo repeats the same call in every step and converting symbols to values costs
+/// more than the lookup.
+struct Handler {
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    seen: HashMap<String, HashMap<Vec<Symbol>, Vec<Symbol>>>,
+}
 
 impl FunctionHandler for Handler {
     fn on_external_function(
@@ -160,13 +166,19 @@ impl FunctionHandler for Handler {
         arguments: &[Symbol],
     ) -> Result<Vec<Symbol>, ExternalError> {
         // Errors are kept in the oracle state: clingo drops the message of an Err (B6).
-        let Some(o) = &self.0 else { return Ok(vec![]) };
+        let Some(o) = &self.oracle else { return Ok(vec![]) };
+        if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
+            o.borrow_mut().hits += 1;
+            return Ok(answer.clone());
+        }
         let args: Option<Vec<Value>> = arguments.iter().map(|s| to_value(*s)).collect();
         let Some(args) = args else { return Ok(vec![]) };
-        Ok(match o.borrow_mut().ask(name, args) {
+        let answer = match o.borrow_mut().ask(name, args) {
             Some(v) => vec![Symbol::create_number(v as i32)],
-            None => vec![],
-        })
+            None => return Ok(vec![]),
+        };
+        self.seen.entry(name.to_string()).or_default().insert(arguments.to_vec(), answer.clone());
+        Ok(answer)
     }
 }
 
@@ -282,7 +294,7 @@ pub fn search(
     args.push("--project=show".into());
     args.extend(opts.solver_args.iter().cloned());
     let ctl: Control = clingo::control(args)?;
-    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler(oracle.clone()) });
+    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, functions: Handler { oracle: oracle.clone(), seen: HashMap::new() } });
     ctl.add("base", &[], &program.base)?;
     ctl.add("step", &[program.param.as_str()], &program.step)?;
     ctl.add("check", &[program.param.as_str()], &program.check)?;
