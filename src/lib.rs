@@ -8,6 +8,7 @@
 pub mod cli;
 pub mod cplus;
 pub mod diag;
+pub mod experiment;
 pub mod oracle;
 pub mod perception;
 pub mod planning;

@@ -2,9 +2,10 @@
 //! module and only turns library results into text, JSON and exit codes.
 
 mod bench;
+mod experiment;
 mod perceive;
 mod plan;
-mod solve;
+pub(crate) mod solve;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -33,6 +34,8 @@ enum Command {
     Perceive(perceive::PerceiveArgs),
     /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl).
     Plan(plan::PlanArgs),
+    /// Run the paper's experiment grid (or --scaling), print Table 1 and the checks, draw figures.
+    Experiment(experiment::ExperimentArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -45,6 +48,7 @@ pub fn run() -> ExitCode {
         Command::Translate(a) => return solve::run_translate(a),
         Command::Perceive(args) => perceive::run(args),
         Command::Plan(args) => return plan::run(args),
+        Command::Experiment(args) => experiment::run(args),
         Command::Bench(target) => bench::run(target),
     };
     match result {

@@ -1,0 +1,162 @@
+//! `causeway experiment`: run the grid (or one shard of it, or the scaling study), then print
+//! Table 1 with the checks of the paper's claims and write the figures; `experiment merge`
+//! joins the runs of shards and reports on them.
+
+use crate::experiment::{checks, figures, grid, rows, runner, scaling, table};
+use clap::{Args, Subcommand};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct ExperimentArgs {
+    #[command(subcommand)]
+    pub command: Option<ExperimentCommand>,
+    #[command(flatten)]
+    pub grid: GridArgs,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum ExperimentCommand {
+    /// Join the runs.jsonl of shard directories into --out and report on them.
+    Merge {
+        /// Shard output directories (or runs.jsonl files).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+    },
+}
+
+#[derive(Args, Debug)]
+pub struct GridArgs {
+    /// Scene files (default: the paper's three instances).
+    #[arg(long, value_delimiter = ',', default_values = ["scenes/instance1.toml", "scenes/instance2.toml", "scenes/instance3.toml"])]
+    pub scenes: Vec<PathBuf>,
+    /// Modes, in the paper's order by default.
+    #[arg(long, value_delimiter = ',', default_values = ["none", "filt", "pre", "repl"])]
+    pub modes: Vec<String>,
+    /// Feasible plans wanted, one table per value.
+    #[arg(long, value_delimiter = ',', default_values_t = [1usize, 100])]
+    pub plans: Vec<usize>,
+    /// Repetitions, each with its own camera seed.
+    #[arg(long, default_value_t = 5)]
+    pub runs: usize,
+    /// Seconds per run (the paper's cut-off).
+    #[arg(long, default_value_t = 2000.0)]
+    pub timeout: f64,
+    #[arg(long, default_value = "0..8")]
+    pub maxstep: String,
+    /// Output directory: runs.jsonl, table.md, table.csv, figure3.svg, figure4.svg.
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// Run only slice I of N (1-based), for cluster job arrays.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Parallel runs (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// The scaling study instead: generated scenes with 4 to 12 objects, first plan.
+    #[arg(long)]
+    pub scaling: bool,
+}
+
+pub fn run(args: ExperimentArgs) -> Result<(), String> {
+    match args.command {
+        Some(ExperimentCommand::Merge { shards, out }) => {
+            let files: Vec<PathBuf> = shards.iter().map(|s| if s.is_dir() { s.join("runs.jsonl") } else { s.clone() }).collect();
+            for f in &files {
+                if !f.exists() {
+                    return Err(format!("{}: no such runs file", f.display()));
+                }
+            }
+            let merged = rows::merge(&files.iter().map(PathBuf::as_path).collect::<Vec<_>>())?;
+            create(&out)?;
+            let path = out.join("runs.jsonl");
+            let text: String = merged.iter().map(|r| format!("{r}\n")).collect();
+            std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            eprintln!("merged {} runs from {} files into {}", merged.len(), files.len(), path.display());
+            report(&merged, &out)
+        }
+        None if args.grid.scaling => scaling_study(&args.grid),
+        None => paper_grid(&args.grid),
+    }
+}
+
+fn create(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))
+}
+
+fn options(g: &GridArgs) -> Result<runner::RunnerOptions, String> {
+    if !(g.timeout > 0.0 && g.timeout.is_finite()) {
+        return Err(format!("--timeout must be a positive number of seconds, got {}", g.timeout));
+    }
+    crate::cli::solve::parse_maxstep(&g.maxstep)?;
+    let jobs = g.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    Ok(runner::RunnerOptions { timeout_s: g.timeout, maxstep: g.maxstep.clone(), jobs })
+}
+
+fn run_grid(g: &GridArgs, specs: Vec<grid::RunSpec>, runs_file: &Path) -> Result<Vec<Value>, String> {
+    let opts = options(g)?;
+    let specs = match &g.shard {
+        Some(s) => grid::shard(specs, grid::parse_shard(s)?),
+        None => specs,
+    };
+    let t0 = Instant::now();
+    let n = runner::run_all(&specs, runs_file, &opts)?;
+    eprintln!("{n} runs in {:.1} s with {} parallel jobs; rows in {}", t0.elapsed().as_secs_f64(), opts.jobs, runs_file.display());
+    let wanted: std::collections::HashSet<_> = specs.iter().map(grid::RunSpec::key).collect();
+    Ok(rows::read(runs_file)?.into_iter().filter(|r| rows::key(r).is_some_and(|k| wanted.contains(&k))).collect())
+}
+
+fn paper_grid(g: &GridArgs) -> Result<(), String> {
+    for s in &g.scenes {
+        if !s.is_file() {
+            return Err(format!("{}: no such scene file", s.display()));
+        }
+    }
+    create(&g.out)?;
+    let specs = grid::grid(&g.scenes, &g.modes, &g.plans, g.runs);
+    let rows = run_grid(g, specs, &g.out.join("runs.jsonl"))?;
+    report(&rows, &g.out)
+}
+
+/// Table 1, the checks, the CSV and the figures for a set of rows.
+fn report(rows: &[Value], out: &Path) -> Result<(), String> {
+    for r in rows.iter().filter(|r| r["status"] == "error") {
+        eprintln!("run failed: {} {} K={} run {}: {}", r["scene"].as_str().unwrap_or(""), r["mode"].as_str().unwrap_or(""), r["target"], r["run"], r["error"].as_str().unwrap_or(""));
+    }
+    let cells = table::cells(rows);
+    let md = table::markdown(&cells);
+    let checks = checks::render(&checks::check(rows, &cells));
+    println!("{md}{checks}");
+    let write = |name: &str, text: &str| std::fs::write(out.join(name), text).map_err(|e| format!("cannot write {}: {e}", out.join(name).display()));
+    write("table.md", &format!("{md}{checks}"))?;
+    write("table.csv", &table::csv(&cells))?;
+    let targets: Vec<usize> = cells.keys().map(|k| k.0).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+    for (k, t) in targets.iter().enumerate().take(2) {
+        let title = if *t == 1 { "Figure 3: time to the first feasible plan".to_string() } else { format!("Figure 4: time to {t} feasible plans") };
+        let file = out.join(format!("figure{}.svg", 3 + k));
+        figures::bars(&cells, *t, "time", &title, &file)?;
+        eprintln!("wrote {}", file.display());
+    }
+    Ok(())
+}
+
+fn scaling_study(g: &GridArgs) -> Result<(), String> {
+    create(&g.out)?;
+    let (db, _) = crate::perception::session::builtin();
+    let counts: Vec<usize> = (4..=12).step_by(2).collect();
+    let scenes = scaling::write_scenes(&db, &counts, 7, &g.out.join("scaling-scenes"))?;
+    let specs = grid::grid(&scenes, &g.modes, &[1], g.runs);
+    let rows = run_grid(g, specs, &g.out.join("scaling.jsonl"))?;
+    let cells = table::cells(&rows);
+    println!("Scaling study: generated scenes on a {}x{} grid, first feasible plan\n\n{}", scaling::GRID.cols, scaling::GRID.rows, table::markdown(&cells));
+    for (metric, label, file) in [("time", "mean total time (s)", "scaling-time.svg"), ("perception_queries", "perception queries", "scaling-queries.svg")] {
+        let path = g.out.join(file);
+        figures::lines(&scaling::series(&rows, metric), &format!("Scaling: {label} against clutter"), "objects", label, &path)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
