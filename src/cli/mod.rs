@@ -4,8 +4,10 @@
 mod bench;
 mod bench_cplus;
 mod compare;
+mod experiment;
 mod perceive;
-mod solve;
+mod plan;
+pub(crate) mod solve;
 mod test;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +39,10 @@ enum Command {
     Perceive(perceive::PerceiveArgs),
     /// Run domains against their expected answers (expected.json or `% expect` comments).
     Test(test::TestArgs),
+    /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl).
+    Plan(plan::PlanArgs),
+    /// Run the paper's experiment grid (or --scaling), print Table 1 and the checks, draw figures.
+    Experiment(experiment::ExperimentArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -50,6 +56,8 @@ pub fn run() -> ExitCode {
         Command::Compare(a) => return compare::run(a),
         Command::Test(a) => return test::run(a),
         Command::Perceive(args) => perceive::run(args),
+        Command::Plan(args) => return plan::run(args),
+        Command::Experiment(args) => experiment::run(args),
         Command::Bench(target) => bench::run(target),
     };
     match result {

@@ -229,6 +229,8 @@ fn watchdog(limit: Duration, start: Instant, label: String, format: Format) {
             models: Vec::new(),
             exhausted: false,
             stats: crate::solve::Stats { total_s: start.elapsed().as_secs_f64(), ..Default::default() },
+            rejected: 0,
+            solver_calls: 0,
         };
         match format {
             Format::Json => println!("{}", answer_json(&label, &answer)),
