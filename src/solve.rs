@@ -285,6 +285,10 @@ pub fn search(
     oracle: Option<Rc<RefCell<OracleCalls>>>,
     hook: &mut dyn Search,
 ) -> Result<Answer, SolveError> {
+    // clingo 5.6 keeps the grounding callback context and the symbol table process-wide
+    // (clingo-rs.md §9): two searches in one process (test threads) must not overlap.
+    static CLINGO: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let start = Instant::now();
     let deadline = opts.timeout.map(|d| start + d);
     // Enumerate everything and count accepted models here: clingo's own limit would count

@@ -1,0 +1,83 @@
+//! encodings/manipulation.lp, the hand-written ASP encoding, gives the same plans as the C+
+//! domain: the same sets of move sequences at each length, with and without the external
+//! predicates (answered from the scene's true geometry).
+
+use causeway::cplus::check::CheckOptions;
+use causeway::cplus::desc::MaxStep;
+use causeway::cplus::read::read_description;
+use causeway::cplus::translate::{Encoding, Program, translate};
+use causeway::oracle::Oracle;
+use causeway::perception::{GroundTruth, Scene, session};
+use causeway::planning::plan::Loc;
+use causeway::planning::problem::Problem;
+use causeway::solve::{OracleCalls, SolveOptions, solve};
+use std::cell::RefCell;
+use std::collections::BTreeSet;
+use std::path::Path;
+use std::rc::Rc;
+
+fn lp_program(problem: &Problem) -> Program {
+    let text = std::fs::read_to_string("encodings/manipulation.lp").unwrap();
+    let mut facts = String::new();
+    for (o, (l, r)) in &problem.initial.objects {
+        facts.push_str(&format!("obj({o}). init({o},{l},{r}).\n"));
+    }
+    for c in problem.grid.cells() {
+        facts.push_str(&format!("cell({c}).\n"));
+    }
+    for g in &problem.goal {
+        if let Some(l) = &g.at {
+            facts.push_str(&format!("goal_at({},{l}).\n", g.obj));
+        }
+        if let Some(r) = g.ori {
+            facts.push_str(&format!("goal_ori({},{r}).\n", g.obj));
+        }
+    }
+    let part = |name: &str| {
+        let start = text.find(&format!("#program {name}")).unwrap();
+        let body = &text[start..];
+        let body = &body[body.find('\n').unwrap() + 1..];
+        body[..body.find("#program").unwrap_or(body.len())].to_string()
+    };
+    Program { base: format!("{}\n{facts}", part("base")), step: part("step"), check: part("check"), param: "t".into() }
+}
+
+fn plans(answer: &causeway::solve::Answer) -> BTreeSet<Vec<Vec<String>>> {
+    answer.models.iter().map(|h| h.actions.clone()).collect()
+}
+
+#[test]
+fn the_hand_written_encoding_gives_the_same_plans_as_the_c_plus_domain() {
+    let (db, _) = session::builtin();
+    // The oracle must own what it borrows: keep one database for the whole test.
+    let db_static: &'static causeway::perception::ModelDb = Box::leak(Box::new(db.as_ref().clone()));
+    for (scene_file, length, externals) in [("scenes/instance1.toml", 2, false), ("scenes/instance1.toml", 2, true), ("scenes/instance2.toml", 1, true), ("scenes/instance3.toml", 4, true)] {
+        let (scene, placed) = Scene::load(Path::new(scene_file), &db).unwrap();
+        let truth = GroundTruth::new(&db, &scene, &placed);
+        // The true state under the task's names, which the ground truth oracle knows.
+        let mut problem = Problem { grid: scene.grid, initial: Default::default(), goal: Vec::new() };
+        for (p, (name, _)) in placed.iter().zip(&truth.names) {
+            problem.initial.objects.insert(name.clone(), (Loc::Cell(p.cell), p.orientation));
+        }
+        problem.goal = scene
+            .task
+            .goal
+            .iter()
+            .map(|g| causeway::planning::problem::GoalItem { obj: g.object.clone(), at: g.cell.map(Loc::Cell).or(g.on.clone().map(Loc::On)), ori: g.orientation })
+            .collect();
+        let dir = std::env::temp_dir().join(format!("causeway-lp-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let pfile = dir.join("problem.cp");
+        std::fs::write(&pfile, problem.to_cplus(scene_file, externals)).unwrap();
+        let preds = if externals { vec![("unstackable_ext".to_string(), 4), ("reach_blocked_ext".to_string(), 6)] } else { Vec::new() };
+        let (desc, sources, mut diags) = read_description(&["encodings/manipulation.cp".into(), pfile], &CheckOptions { oracle_predicates: preds }, false);
+        assert!(!diags.has_errors(), "{}", diags.render(&sources));
+        let cp = translate(&desc, desc.queries.first(), &sources, Encoding::Standard, &mut diags);
+        let opts = SolveOptions { models: 0, maxstep: MaxStep::Exact(length), timeout: None, solver_args: Vec::new() };
+        let oracle = |on: bool| on.then(|| Rc::new(RefCell::new(OracleCalls::new(Box::new(GroundTruth::new(db_static, &scene, &placed)) as Box<dyn Oracle>))));
+        let a = solve(&desc, &cp, &opts, oracle(externals)).unwrap();
+        let b = solve(&desc, &lp_program(&problem), &opts, oracle(externals)).unwrap();
+        assert!(!a.models.is_empty(), "{scene_file}: no plans of length {length}");
+        assert_eq!(plans(&a), plans(&b), "{scene_file} length {length} externals {externals}");
+    }
+}

@@ -1,0 +1,90 @@
+//! The planning modes on the paper's three instances: what each mode reports, that every plan
+//! a mode calls feasible validates on the true geometry, and that bad input fails cleanly.
+
+use causeway::cplus::desc::MaxStep;
+use causeway::planning::modes::Mode;
+use causeway::planning::run::{PlanReport, PlanRequest, plan};
+use std::path::PathBuf;
+
+fn run(scene: &str, mode: Mode, plans: usize) -> PlanReport {
+    let req = PlanRequest { scene: PathBuf::from(format!("scenes/{scene}.toml")), mode, plans, maxstep: MaxStep::Range(0, Some(8)), timeout: None, seed: 1, domain: None };
+    plan(&req).unwrap_or_else(|e| panic!("{scene} {mode}: {e}"))
+}
+
+/// (scene, mode, plans wanted, expected: feasible, infeasible == 0?, perception queries)
+const CASES: &[(&str, Mode, usize, usize, Option<bool>, Option<usize>)] = &[
+    ("instance1", Mode::None, 1, 0, Some(false), Some(0)),
+    ("instance1", Mode::Pre, 1, 1, Some(true), Some(3)),
+    ("instance1", Mode::PreLazy, 1, 1, Some(true), None),
+    ("instance1", Mode::Filt, 1, 1, Some(false), None),
+    ("instance1", Mode::Repl, 1, 1, Some(false), None),
+    ("instance2", Mode::Filt, 1, 1, Some(true), Some(0)),
+    ("instance2", Mode::Repl, 1, 1, Some(true), Some(0)),
+    ("instance3", Mode::Pre, 1, 1, Some(true), Some(4)),
+    ("instance3", Mode::Filt, 20, 20, None, None),
+    ("instance3", Mode::Repl, 20, 20, None, None),
+    ("instance1", Mode::Filt, 30, 30, Some(false), None),
+    ("instance1", Mode::None, 30, 0, None, Some(0)),
+];
+
+#[test]
+fn modes_report_the_expected_counts_and_only_valid_plans_as_feasible() {
+    for &(scene, mode, k, feasible, no_infeasible, queries) in CASES {
+        let r = run(scene, mode, k);
+        let what = format!("{scene} {mode} K={k}");
+        if mode != Mode::None {
+            assert_eq!(r.feasible, feasible, "{what}: feasible");
+        }
+        if let Some(z) = no_infeasible {
+            assert_eq!(r.infeasible == 0, z, "{what}: infeasible = {}", r.infeasible);
+        }
+        if let Some(q) = queries {
+            assert_eq!(r.perception_queries, q, "{what}: perception queries");
+        }
+        for p in &r.plans {
+            assert!(!p.feasible || p.valid, "{what}: plan {:?} is called feasible but fails validation: {:?}", p.actions, p.violation);
+        }
+        assert!(!r.timed_out, "{what}");
+    }
+}
+
+#[test]
+fn repl_needs_fewer_candidates_than_filt_and_never_more_perception() {
+    let (f, r) = (run("instance1", Mode::Filt, 30), run("instance1", Mode::Repl, 30));
+    assert!(f.infeasible > r.infeasible, "FILT {} vs REPL {}", f.infeasible, r.infeasible);
+    assert!(f.perception_queries >= r.perception_queries);
+    assert!(r.nogoods > 0 && r.solver_calls > f.solver_calls);
+}
+
+#[test]
+fn plans_come_shortest_first_and_are_distinct() {
+    let r = run("instance2", Mode::None, 40);
+    let lens: Vec<usize> = r.plans.iter().map(|p| p.actions.len()).collect();
+    assert!(lens.windows(2).all(|w| w[0] <= w[1]), "{lens:?}");
+    let mut seen = std::collections::HashSet::new();
+    assert!(r.plans.iter().all(|p| seen.insert(p.actions.clone())));
+    assert_eq!(r.plans.len(), 40);
+}
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let dir = std::env::temp_dir().join(format!("causeway-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = std::fs::read_to_string("scenes/instance1.toml").unwrap();
+    let cases = [
+        ("impossible", base.replace("cell = \"loc_2x1\"", "cell = \"loc_0x1\"\norientation = \"horiz_y\"\n[[task.goal]]\nobject = \"obj1\"\non = \"obj1\""), "goal"),
+        ("offgrid", base.replace("cell = \"loc_2x1\"", "cell = \"loc_9x1\""), "off the 5x3 grid"),
+    ];
+    for (name, text, needle) in cases {
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let req = PlanRequest { scene: path.clone(), mode: Mode::Pre, plans: 1, maxstep: MaxStep::Range(0, Some(3)), timeout: None, seed: 0, domain: None };
+        match plan(&req) {
+            Err(e) => assert!(e.contains(needle) && e.contains(&path.display().to_string()) || e.contains(needle), "{name}: {e}"),
+            Ok(r) => assert_eq!(r.status, "no_plan", "{name}: {r:?}"),
+        }
+    }
+    assert!("sideways".parse::<Mode>().unwrap_err().contains("unknown mode `sideways`"));
+    let missing = PlanRequest { scene: dir.join("nope.toml"), mode: Mode::None, plans: 1, maxstep: MaxStep::Exact(1), timeout: None, seed: 0, domain: None };
+    assert!(plan(&missing).unwrap_err().contains("nope.toml"));
+}
