@@ -229,6 +229,10 @@ impl<O: clingo::GroundProgramObserver> ControlCtx for Ctx<O> {
 
 type Ctl = GenericControl<Ctx>;
 
+/// clingo 5.6 keeps the grounding callback context and the symbol table process-wide
+/// (clingo-rs.md §9): two controls in one process (test threads) must not ground at once.
+static CLINGO: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// What a [`Search`] makes of one model.
 pub enum Verdict {
     /// Keep it: it counts towards the models wanted.
@@ -313,6 +317,7 @@ fn search_program(
     hook: &mut dyn Search,
     desc: Option<&Description>,
 ) -> Result<Answer, SolveError> {
+    let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let start = Instant::now();
     let deadline = opts.timeout.map(|d| start + d);
     // Enumerate everything and count accepted models here: clingo's own limit would count
@@ -671,6 +676,7 @@ impl Decoder {
 /// `step(1..=horizon)` and `check(horizon)`, and prints what the grounder passes to the
 /// solver. Shown atoms print by name, the others (sorts, auxiliaries) as `#aux<n>`.
 pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
+    let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let obs = Rc::new(RefCell::new(Observed::default()));
     let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), functions: Handler { oracle: None, seen: HashMap::new() } };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
