@@ -2,7 +2,9 @@
 //! module and only turns library results into text, JSON and exit codes.
 
 mod bench;
+mod output;
 mod perceive;
+mod render;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -30,6 +32,8 @@ enum Command {
     Translate(solve::TranslateArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Write a scene's pictures: colour and depth images, segmentation overlay, grid figure (SVG).
+    Render(render::RenderArgs),
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -41,6 +45,7 @@ pub fn run() -> ExitCode {
         Command::Solve(a) => return solve::run_solve(a),
         Command::Translate(a) => return solve::run_translate(a),
         Command::Perceive(args) => perceive::run(args),
+        Command::Render(args) => render::run(args),
         Command::Bench(target) => bench::run(target),
     };
     match result {

@@ -3,7 +3,9 @@
 
 use crate::perception::{Perception, Scene, io, session};
 use clap::{Args, ValueEnum};
+use super::output::emit;
 use serde_json::json;
+use std::fmt::Write;
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -67,16 +69,18 @@ pub fn run(args: PerceiveArgs) -> Result<(), String> {
             })
         })
         .collect();
+    let mut text = String::new();
     match args.format {
         Format::Json => {
             let out = json!({ "objects": objects, "queries": p.queries(), "cache_hits": p.cache_hits(), "timings_ms": p.timings });
-            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?);
+            text = serde_json::to_string_pretty(&out).map_err(|e| e.to_string())? + "\n";
         }
         Format::Text => {
-            println!("{:<6} {:<9} {:<8} {:>6}  {:<22} {:<10} conf", "name", "cell", "ori", "points", "extents (mm)", "shape");
+            let _ = writeln!(text, "{:<6} {:<9} {:<8} {:>6}  {:<22} {:<10} conf", "name", "cell", "ori", "points", "extents (mm)", "shape");
             for o in &objects {
                 let ext: Vec<String> = o["extents"].as_array().into_iter().flatten().map(|v| format!("{:.0}", v.as_f64().unwrap_or(0.0) * 1e3)).collect();
-                println!(
+                let _ = writeln!(
+                    text,
                     "{:<6} {:<9} {:<8} {:>6}  {:<22} {:<10} {}",
                     o["name"].as_str().unwrap_or(""),
                     o["cell"].as_str().unwrap_or("off-grid"),
@@ -88,7 +92,8 @@ pub fn run(args: PerceiveArgs) -> Result<(), String> {
                 );
             }
             let t = p.timings;
-            println!(
+            let _ = writeln!(
+                text,
                 "queries {}  cache hits {}  ms: simulate {:.1} plane {:.1} cluster {:.1} features {:.1} recognize {:.1}",
                 p.queries(),
                 p.cache_hits(),
@@ -100,5 +105,5 @@ pub fn run(args: PerceiveArgs) -> Result<(), String> {
             );
         }
     }
-    Ok(())
+    emit(&text)
 }

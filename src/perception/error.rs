@@ -59,9 +59,10 @@ pub(crate) fn toml_error(path: &Path, text: &str, err: &toml::de::Error) -> Perc
     let message = err.message().to_string();
     match err.span() {
         Some(span) => {
-            let before = &text[..span.start.min(text.len())];
+            // Count characters, not bytes, and never slice inside one.
+            let before: String = text.char_indices().take_while(|(i, _)| *i < span.start).map(|(_, c)| c).collect();
             let line = before.matches('\n').count() + 1;
-            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            let column = before.chars().rev().take_while(|&c| c != '\n').count() + 1;
             PerceptionError::at(path, line, column, message)
         }
         None => PerceptionError::file(path, message),

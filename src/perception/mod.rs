@@ -26,3 +26,6 @@ pub use external::{GroundTruth, ShapeSource};
 pub use session::{Perception, Timings};
 pub mod io;
 pub mod bench;
+pub mod raster;
+pub mod render;
+pub mod figure;

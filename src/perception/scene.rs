@@ -47,6 +47,26 @@ impl Camera {
         }
     }
 
+    /// Reject calibrations the simulator and the pipeline cannot use.
+    fn check(&self) -> Result<()> {
+        let bad = |what: &str| Err(PerceptionError::invalid(format!("camera: {what}")));
+        let finite = |v: &[f32]| v.iter().all(|x| x.is_finite());
+        if !finite(&self.position) || !finite(&self.target) || !finite(&[self.fx, self.fy, self.cx, self.cy]) {
+            return bad("position, target and intrinsics must be finite");
+        }
+        if !(self.fx > 0.0 && self.fy > 0.0) {
+            return bad("fx and fy must be positive");
+        }
+        if !(1..=MAX_PIXELS).contains(&self.width) || !(1..=MAX_PIXELS).contains(&self.height) {
+            return bad(&format!("width and height must be between 1 and {MAX_PIXELS}"));
+        }
+        let forward = Vec3::from(self.target) - Vec3::from(self.position);
+        if forward.cross(Vec3::Z).length() < 1e-6 * forward.length().max(1e-6) {
+            return bad("must not look straight up or down, nor at its own position");
+        }
+        Ok(())
+    }
+
     /// Camera-to-table pose, camera axes as in PCL/OpenCV: x right, y down, z forward.
     pub fn pose(&self) -> Pose {
         let eye = Vec3::from(self.position);
@@ -57,6 +77,10 @@ impl Camera {
         Pose::from_parts(eye, rot)
     }
 }
+
+/// Bounds that keep a bad scene file from asking for absurd amounts of memory.
+const MAX_CELLS: u32 = 100;
+const MAX_PIXELS: u32 = 4096;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -147,8 +171,14 @@ impl Scene {
 
     /// Resolve models, cells and stacks into true poses and reject impossible scenes.
     pub fn validate(&self, db: &ModelDb) -> Result<Vec<Placed>> {
-        if self.grid.cols == 0 || self.grid.rows == 0 || !(self.grid.cell > 0.0) {
-            return Err(PerceptionError::invalid("grid needs cols, rows ≥ 1 and cell > 0"));
+        if !(1..=MAX_CELLS).contains(&self.grid.cols) || !(1..=MAX_CELLS).contains(&self.grid.rows) || !(self.grid.cell.is_finite() && self.grid.cell > 0.0) {
+            return Err(PerceptionError::invalid(format!("grid needs 1 ≤ cols, rows ≤ {MAX_CELLS} and a finite cell > 0")));
+        }
+        if !self.table.iter().all(|v| v.is_finite() && *v > 0.0) {
+            return Err(PerceptionError::invalid("table needs a finite positive size [x, y]"));
+        }
+        if let Some(camera) = &self.camera {
+            camera.check()?;
         }
         let mut placed: Vec<Placed> = Vec::with_capacity(self.objects.len());
         // Supports must come first; resolve in dependency order, at most n passes.
@@ -181,12 +211,54 @@ impl Scene {
                 return Err(PerceptionError::invalid(format!("task object obj{} = `{name}` is not in the scene", k + 1)));
             }
         }
-        for g in &self.task.goal {
-            if let Some(c) = g.cell {
-                self.grid.check(c)?;
+        self.check_goals()?;
+        Ok(placed)
+    }
+
+    /// Goals name task objects (obj1…), say exactly one of `cell` and `on`, and every chain
+    /// of `on` ends at a cell.
+    fn check_goals(&self) -> Result<()> {
+        let is_task_name = |n: &str| n.strip_prefix("obj").and_then(|k| k.parse::<usize>().ok()).is_some_and(|k| (1..=self.task.objects.len()).contains(&k));
+        for (k, g) in self.task.goal.iter().enumerate() {
+            let at = |problem: String| PerceptionError::invalid(format!("task goal {} (`{}`): {problem}", k + 1, g.object));
+            if !is_task_name(&g.object) {
+                return Err(at(format!("goals name task objects obj1…obj{}", self.task.objects.len())));
+            }
+            match (&g.cell, &g.on) {
+                (Some(c), None) => {
+                    self.grid.check(*c).map_err(|e| at(e.to_string()))?;
+                }
+                (None, Some(on)) if is_task_name(on) && on != &g.object => {}
+                (None, Some(on)) => return Err(at(format!("`on = \"{on}\"` must name another task object"))),
+                _ => return Err(at("needs exactly one of `cell` and `on`".into())),
+            }
+            if self.task.goal.iter().filter(|h| h.object == g.object).count() > 1 {
+                return Err(at("the object has more than one goal".into()));
+            }
+            if self.goal_cell(&g.object).is_none() {
+                return Err(at("its `on` chain is a cycle".into()));
             }
         }
-        Ok(placed)
+        Ok(())
+    }
+
+    /// Where a task object (obj1…) ends up: its goal cell, or the cell where the object it goes
+    /// on ends up (an object without a goal stays where it is); None for an object without a
+    /// goal or for a cycle of `on`.
+    pub fn goal_cell(&self, task_name: &str) -> Option<Cell> {
+        let mut name = task_name;
+        // A chain longer than the number of goals is a cycle.
+        for _ in 0..=self.task.goal.len() {
+            let Some(goal) = self.task.goal.iter().find(|g| g.object == name) else {
+                return if name == task_name { None } else { self.task_priors().into_iter().find(|(n, _)| n == name).map(|(_, c)| c) };
+            };
+            match (&goal.cell, &goal.on) {
+                (Some(c), _) => return Some(*c),
+                (None, Some(on)) => name = on,
+                (None, None) => return None,
+            }
+        }
+        None
     }
 
     fn place(&self, spec: &ObjectSpec, db: &ModelDb, placed: &[Placed]) -> Result<Option<Placed>> {

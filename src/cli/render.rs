@@ -1,0 +1,26 @@
+//! `causeway render SCENE --out DIR`: simulate the scene's frame, run the bottom-up phase and
+//! write the pictures (colour, depth, segmentation overlay, grid figure) into DIR.
+
+use super::output::emit;
+use crate::perception::{Perception, Scene, render, session};
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct RenderArgs {
+    /// Scene file to simulate.
+    pub scene: PathBuf,
+    /// Directory for rgb.png, depth.png, segmentation.png and grid.svg.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+pub fn run(args: RenderArgs) -> Result<(), String> {
+    let (db, lib) = session::builtin();
+    let (scene, placed) = Scene::load(&args.scene, &db).map_err(|e| e.to_string())?;
+    let (p, cloud) = Perception::simulate(db, lib, &scene, &placed, args.seed).map_err(|e| e.to_string())?;
+    let written = render::write_all(&args.out, &scene, &p.objects, &cloud).map_err(|e| e.to_string())?;
+    emit(&written.iter().map(|p| format!("{}\n", p.display())).collect::<String>())
+}
