@@ -72,21 +72,27 @@ pub struct BottomUp {
 /// Segment a cloud taken from `camera` (camera-to-table pose) above a table with this grid.
 pub fn segment_cloud(cloud: &Cloud, camera: &Pose, grid: &Grid, params: &BottomUpParams) -> Result<BottomUp> {
     let t0 = Instant::now();
-    let mut table_pts = Vec::with_capacity(cloud.points.len());
-    let mut pixel_of = Vec::with_capacity(cloud.points.len());
-    for (i, p) in cloud.points.iter().enumerate() {
-        if Cloud::is_valid(p) {
-            table_pts.push(camera.transform_point(Vec3::from(*p)));
-            pixel_of.push(i);
-        }
-    }
+    let (table_pts, pixel_of) = table_frame(cloud, camera);
     let plane = fit_table(&table_pts, &params.plane)?;
+    let plane_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let mut bu = segment_above(cloud, &table_pts, &pixel_of, plane, grid, params);
+    bu.times.plane_ms = plane_ms;
+    Ok(bu)
+}
+
+/// The valid points in the table frame and the pixel each comes from.
+fn table_frame(cloud: &Cloud, camera: &Pose) -> (Vec<Vec3>, Vec<usize>) {
+    cloud.points.iter().enumerate().filter(|(_, p)| Cloud::is_valid(p)).map(|(i, p)| (camera.transform_point(Vec3::from(*p)), i)).unzip()
+}
+
+/// Points above the plane over the grid, their clusters, and each cluster's description.
+fn segment_above(cloud: &Cloud, table_pts: &[Vec3], pixel_of: &[usize], plane: Plane, grid: &Grid, params: &BottomUpParams) -> BottomUp {
     let t1 = Instant::now();
     let (w, d) = grid.size();
     let m = params.margin;
     let mut obj_pts = Vec::new();
     let mut obj_pixels = Vec::new();
-    for (p, &pix) in table_pts.iter().zip(&pixel_of) {
+    for (p, &pix) in table_pts.iter().zip(pixel_of) {
         let h = plane.height(*p);
         if h > params.min_height && h < params.max_height && p.x > -w - m && p.x < m && p.y > -m && p.y < d + m {
             obj_pts.push(Vec3::new(p.x, p.y, h));
@@ -106,7 +112,7 @@ pub fn segment_cloud(cloud: &Cloud, camera: &Pose, grid: &Grid, params: &BottomU
         .collect();
     let t3 = Instant::now();
     let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
-    Ok(BottomUp { plane, segments, times: StageTimes { plane_ms: ms(t0, t1), cluster_ms: ms(t1, t2), features_ms: ms(t2, t3) } })
+    BottomUp { plane, segments, times: StageTimes { plane_ms: 0.0, cluster_ms: ms(t1, t2), features_ms: ms(t2, t3) } }
 }
 
 fn describe(points: Vec<Vec3>, colours: Vec<[u8; 3]>, pixels: Vec<usize>, grid: &Grid) -> Segment {

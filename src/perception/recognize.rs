@@ -1,7 +1,13 @@
 //! Top-down recognition of one segment: a global descriptor (footprint extents, height, grey
 //! statistics) and the segment's mean FPFH, matched against reference views rendered from the
-//! model database with the same simulated sensor and the same bottom-up pipeline. The
-//! reference library is built once per process and shared.
+//! model database with the same simulated sensor and the same bottom-up pipeline.
+//!
+//! The library is cheap to build, so that a fresh process answers quickly without a disk
+//! cache: a reference view casts only the pixels that can see its small scene, and only its
+//! global descriptor is computed up front. A reference's FPFH, the expensive part, is computed
+//! the first time a query's global distance to it leaves it in the running, and kept. The
+//! global distance is a lower bound of the full distance, so the pruning never changes the
+//! best match.
 
 use super::bottom_up::{BottomUpParams, Segment, segment_cloud};
 use super::fpfh::{BINS, Histogram, fpfh, normals};
@@ -9,9 +15,10 @@ use super::geometry::{Cell, Grid, Orientation};
 use super::models::ModelDb;
 use super::scene::{Camera, Placed};
 use super::segment::{Neighbours, voxelise};
-use super::sensor::{SensorConfig, World, capture};
+use super::sensor::{SensorConfig, World, capture_window};
 use parry3d::math::Vec3;
 use rayon::prelude::*;
+use std::sync::OnceLock;
 
 /// Parameters of the descriptor and of the match.
 #[derive(Clone, Debug)]
@@ -31,18 +38,39 @@ impl Default for RecognitionParams {
     }
 }
 
+/// The part of a descriptor that needs no local features.
 #[derive(Clone, Debug)]
-pub struct Descriptor {
+pub struct Global {
     pub extents: [f32; 3],
     pub grey_mean: f32,
     pub grey_median: f32,
+}
+
+impl Global {
+    pub fn of(seg: &Segment) -> Global {
+        Global { extents: seg.extents(), grey_mean: seg.grey_mean, grey_median: seg.grey_median }
+    }
+
+    fn distance(&self, other: &Global, p: &RecognitionParams) -> f32 {
+        let ext: f32 = self.extents.iter().zip(&other.extents).map(|(x, y)| ((x - y) / p.extent_scale).powi(2)).sum();
+        ext + ((self.grey_mean - other.grey_mean) / p.grey_scale).powi(2) + ((self.grey_median - other.grey_median) / p.grey_scale).powi(2)
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Descriptor {
+    pub global: Global,
     /// Mean FPFH over the segment, each block normalised to sum 1.
     pub fpfh: Histogram,
 }
 
 /// Describe a segment seen from `viewpoint` (table frame).
 pub fn describe(seg: &Segment, viewpoint: Vec3, p: &RecognitionParams) -> Descriptor {
-    let (pts, _) = voxelise(&seg.points, p.voxel);
+    Descriptor { global: Global::of(seg), fpfh: mean_fpfh(&seg.points, viewpoint, p) }
+}
+
+fn mean_fpfh(points: &[Vec3], viewpoint: Vec3, p: &RecognitionParams) -> Histogram {
+    let (pts, _) = voxelise(points, p.voxel);
     let nb = Neighbours::new(&pts.iter().map(|v| v.to_array()).collect::<Vec<_>>());
     let ns = normals(&pts, &nb, p.normal_radius, viewpoint);
     let mut mean = [0.0f32; 3 * BINS];
@@ -55,14 +83,13 @@ pub fn describe(seg: &Segment, viewpoint: Vec3, p: &RecognitionParams) -> Descri
             block.iter_mut().for_each(|x| *x /= s);
         }
     }
-    Descriptor { extents: seg.extents(), grey_mean: seg.grey_mean, grey_median: seg.grey_median, fpfh: mean }
+    mean
 }
 
-fn distance(a: &Descriptor, b: &Descriptor, p: &RecognitionParams) -> f32 {
-    let ext: f32 = a.extents.iter().zip(&b.extents).map(|(x, y)| ((x - y) / p.extent_scale).powi(2)).sum();
-    let grey = ((a.grey_mean - b.grey_mean) / p.grey_scale).powi(2) + ((a.grey_median - b.grey_median) / p.grey_scale).powi(2);
-    let chi2: f32 = a.fpfh.iter().zip(&b.fpfh).map(|(x, y)| if x + y > 0.0 { (x - y).powi(2) / (x + y) } else { 0.0 }).sum::<f32>() / 3.0;
-    ext + grey + p.fpfh_weight * chi2
+/// The FPFH term of the distance, ≥ 0.
+fn fpfh_distance(a: &Histogram, b: &Histogram, p: &RecognitionParams) -> f32 {
+    let chi2: f32 = a.iter().zip(b).map(|(x, y)| if x + y > 0.0 { (x - y).powi(2) / (x + y) } else { 0.0 }).sum::<f32>() / 3.0;
+    p.fpfh_weight * chi2
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -72,32 +99,35 @@ pub struct Recognition {
     pub confidence: f32,
 }
 
-#[derive(serde::Serialize, serde::Deserialize)]
-struct CachedRef {
-    model: usize,
-    extents: [f32; 3],
-    grey: [f32; 2],
-    fpfh: Vec<f32>,
-}
-
 struct Reference {
     model: usize,
-    desc: Descriptor,
+    global: Global,
+    /// Segment points, kept until the FPFH is needed.
+    points: Vec<Vec3>,
+    fpfh: OnceLock<Histogram>,
 }
 
 pub struct Library {
     refs: Vec<Reference>,
     n_models: usize,
+    viewpoint: Vec3,
     pub params: RecognitionParams,
 }
+
+/// Models whose lower bound exceeds the best distance by this much are not evaluated further;
+/// each adds at most e^(−SPAN/2) ≈ 5e-5 to the confidence's denominator, so leaving them at
+/// their bound changes the confidence by less than that.
+const SPAN: f32 = 20.0;
 
 /// Where reference views are taken: cells spread over the default work area, so the
 /// references see the objects from the angles a scene shows them at.
 const VIEW_CELLS: [(u32, u32); 2] = [(0, 0), (3, 2)];
+const TABLE_PATCH: f32 = 0.18;
 const VIEW_YAWS_DEG: [f32; 2] = [0.0, 25.0];
 
 impl Library {
-    /// Render every model in every orientation from several viewpoints and describe it.
+    /// Render every model in every orientation from several viewpoints and take the global
+    /// descriptors; FPFHs follow on demand.
     pub fn build(db: &ModelDb, params: RecognitionParams) -> Library {
         let grid = Grid { cols: 5, rows: 3, cell: 0.15 };
         let camera = Camera::kinect(&grid);
@@ -119,49 +149,44 @@ impl Library {
                 let c = grid.centre(cell);
                 let placed = Placed { name: m.name.clone(), model, pose: m.pose(ori, yaw.to_radians(), [c.x, c.y], 0.0), cell, orientation: ori, on: None };
                 // A small table patch around the object is enough for the plane fit.
-                let world = World::new(db, &[placed], [0.18, 0.18], c, SensorConfig::default().table_colour);
-                let cloud = capture(&world, &camera, &SensorConfig { seed, ..SensorConfig::default() });
+                let world = World::new(db, &[placed], [TABLE_PATCH; 2], c, SensorConfig::default().table_colour);
+                let cloud = capture_window(&world, &camera, &SensorConfig { seed, ..SensorConfig::default() });
                 let bu = segment_cloud(&cloud, &pose, &grid, &BottomUpParams::default()).ok()?;
-                let seg = bu.segments.iter().max_by_key(|s| s.points.len())?;
-                Some(Reference { model, desc: describe(seg, pose.translation, &params) })
+                let seg = bu.segments.into_iter().max_by_key(|s| s.points.len())?;
+                Some(Reference { model, global: Global::of(&seg), points: seg.points, fpfh: OnceLock::new() })
             })
             .collect();
-        Library { refs, n_models: db.models.len(), params }
+        Library { refs, n_models: db.models.len(), viewpoint: pose.translation, params }
     }
 
-    /// `build`, cached on disk under the temporary directory keyed by a hash of the model
-    /// database and the parameters, so later processes skip the rendering.
-    pub fn cached(db: &ModelDb, db_text: &str, params: RecognitionParams) -> Library {
-        use std::hash::{Hash, Hasher};
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        (db_text, format!("{params:?}{VIEW_CELLS:?}{VIEW_YAWS_DEG:?}"), env!("CARGO_PKG_VERSION")).hash(&mut h);
-        let path = std::env::temp_dir().join(format!("causeway-references-{:016x}.json", h.finish()));
-        let from_disk = std::fs::read(&path).ok().and_then(|b| serde_json::from_slice::<Vec<CachedRef>>(&b).ok());
-        if let Some(refs) = from_disk.filter(|r| !r.is_empty() && r.iter().all(|c| c.model < db.models.len() && c.fpfh.len() == 3 * BINS)) {
-            let refs = refs
-                .into_iter()
-                .map(|c| {
-                    let mut fpfh = [0.0; 3 * BINS];
-                    fpfh.copy_from_slice(&c.fpfh);
-                    Reference { model: c.model, desc: Descriptor { extents: c.extents, grey_mean: c.grey[0], grey_median: c.grey[1], fpfh } }
-                })
-                .collect();
-            return Library { refs, n_models: db.models.len(), params };
-        }
-        let lib = Library::build(db, params);
-        let cache: Vec<CachedRef> = lib.refs.iter().map(|r| CachedRef { model: r.model, extents: r.desc.extents, grey: [r.desc.grey_mean, r.desc.grey_median], fpfh: r.desc.fpfh.to_vec() }).collect();
-        // A failed write only costs the next process a rebuild.
-        let _ = serde_json::to_vec(&cache).map(|bytes| std::fs::write(&path, bytes));
-        lib
-    }
-
-    /// The best model for a descriptor and its confidence.
+    /// The best model for a descriptor and its confidence. References are evaluated in full
+    /// only while their global distance could still beat the best, or come within SPAN of it.
     pub fn recognize(&self, d: &Descriptor) -> Recognition {
+        let p = &self.params;
+        let bounds: Vec<f32> = self.refs.iter().map(|r| d.global.distance(&r.global, p)).collect();
+        let full = |k: usize| {
+            let r = &self.refs[k];
+            bounds[k] + fpfh_distance(&d.fpfh, r.fpfh.get_or_init(|| mean_fpfh(&r.points, self.viewpoint, p)), p)
+        };
+        let Some(first) = (0..self.refs.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b])) else {
+            return Recognition { model: 0, confidence: 0.0 };
+        };
+        let cutoff = full(first) + SPAN;
+        let open: Vec<usize> = (0..self.refs.len()).filter(|&k| bounds[k] < cutoff).collect();
+        let scored: Vec<(usize, f32)> = open.into_par_iter().map(|k| (k, full(k))).collect();
         let mut best = vec![f32::INFINITY; self.n_models];
-        for r in &self.refs {
-            best[r.model] = best[r.model].min(distance(d, &r.desc, &self.params));
+        for (k, &b) in bounds.iter().enumerate() {
+            let m = self.refs[k].model;
+            best[m] = best[m].min(b);
         }
-        let (model, &dmin) = best.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)).expect("models");
+        let mut exact = vec![f32::INFINITY; self.n_models];
+        for (k, dist) in scored {
+            let m = self.refs[k].model;
+            exact[m] = exact[m].min(dist);
+        }
+        // Models with an evaluated reference take their exact minimum, the rest their bound.
+        let best: Vec<f32> = best.iter().zip(&exact).map(|(b, e)| if e.is_finite() { *e } else { *b }).collect();
+        let (model, &dmin) = best.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)).unwrap_or((0, &0.0));
         let total: f32 = best.iter().map(|x| (-(x - dmin) / 2.0).exp()).sum();
         Recognition { model, confidence: 1.0 / total }
     }

@@ -62,12 +62,11 @@ pub struct World {
 impl World {
     /// Table top at z = 0 of size `table` centred on `centre`, and the objects.
     pub fn new(db: &ModelDb, objects: &[Placed], table: [f32; 2], centre: Vec3, table_colour: [u8; 3]) -> World {
-        let mut shapes = vec![(
-            cuboid(Vec3::new(table[0] / 2.0, table[1] / 2.0, 0.015)),
-            Pose::translation(centre.x, centre.y, -0.015),
-            table_colour,
-            0.0,
-        )];
+        let top = (cuboid(Vec3::new(table[0] / 2.0, table[1] / 2.0, 0.015)), Pose::translation(centre.x, centre.y, -0.015), table_colour, 0.0);
+        Self::from_shapes(db, objects, vec![top])
+    }
+
+    fn from_shapes(db: &ModelDb, objects: &[Placed], mut shapes: Vec<(SharedShape, Pose, [u8; 3], f32)>) -> World {
         for o in objects {
             let m = &db.models[o.model];
             shapes.push((m.shape.clone(), o.pose, m.colour, m.dropout));
@@ -92,19 +91,40 @@ impl World {
 /// Capture one organised frame.
 pub fn capture(world: &World, camera: &Camera, config: &SensorConfig) -> Cloud {
     let pose = camera.pose();
-    let (w, h) = (camera.width as usize, camera.height as usize);
     let (us, vs) = pixel_window(world, camera, &pose);
-    let rows: Vec<Vec<([f32; 3], [u8; 3])>> = (0..h)
+    let window = cast(world, camera, &pose, config, us.clone(), vs.clone());
+    let w = camera.width as usize;
+    let mut frame = Cloud { width: camera.width, height: camera.height, points: vec![MISSING.0; w * camera.height as usize], colours: vec![MISSING.1; w * camera.height as usize] };
+    for (k, (p, c)) in window.points.into_iter().zip(window.colours).enumerate() {
+        let (u, v) = (us.start + k % us.len(), vs.start + k / us.len());
+        frame.points[v * w + u] = p;
+        frame.colours[v * w + u] = c;
+    }
+    frame
+}
+
+/// Only the pixels whose rays can hit the world, as an organised cloud of that window's size
+/// (points still in the camera frame): what a reference view of one object needs, without
+/// the cost of a full frame.
+pub fn capture_window(world: &World, camera: &Camera, config: &SensorConfig) -> Cloud {
+    let pose = camera.pose();
+    let (us, vs) = pixel_window(world, camera, &pose);
+    cast(world, camera, &pose, config, us, vs)
+}
+
+/// Cast the pixels of a window; each row's noise comes from a generator seeded by its row in
+/// the frame, so a window sees the same noise as the full frame.
+fn cast(world: &World, camera: &Camera, pose: &Pose, config: &SensorConfig, us: std::ops::Range<usize>, vs: std::ops::Range<usize>) -> Cloud {
+    let (width, height) = (us.len() as u32, vs.len() as u32);
+    let rows: Vec<Vec<([f32; 3], [u8; 3])>> = vs
         .into_par_iter()
         .map(|v| {
             let mut rng = ChaCha8Rng::seed_from_u64(config.seed ^ ((v as u64 + 1) * 0x9E37_79B9_7F4A_7C15));
-            (0..w)
-                .map(|u| if us.contains(&u) && vs.contains(&v) { pixel(world, camera, &pose, config, u as f32, v as f32, &mut rng) } else { MISSING })
-                .collect()
+            us.clone().map(|u| pixel(world, camera, pose, config, u as f32, v as f32, &mut rng)).collect()
         })
         .collect();
     let (points, colours) = rows.into_iter().flatten().unzip();
-    Cloud { width: camera.width, height: camera.height, points, colours }
+    Cloud { width, height, points, colours }
 }
 
 /// Pixels whose rays can hit the world: the image of its bounding box (all pixels if part of

@@ -51,7 +51,7 @@ pub fn builtin() -> (Arc<ModelDb>, Arc<Library>) {
     SHARED
         .get_or_init(|| {
             let db = Arc::new(ModelDb::builtin());
-            let lib = Arc::new(Library::cached(&db, super::models::BUILTIN, RecognitionParams::default()));
+            let lib = Arc::new(Library::build(&db, RecognitionParams::default()));
             (db, lib)
         })
         .clone()
