@@ -76,3 +76,12 @@ fn instance2_and_3_perceive_correctly() {
     let p = check_instance("scenes/instance3.toml");
     assert_eq!(p.object("sco1").unwrap().segment.cell.unwrap().to_string(), "loc_0x0");
 }
+
+#[test]
+fn a_stack_check_recognises_the_load_above() {
+    let (mut p, _, _) = perceive("scenes/instance3.toml");
+    use causeway::perception::{Orientation::*, ShapeSource};
+    assert!(!p.unstackable_loaded_ext("obj2", HorizX, "obj1", HorizX, &[("obj3", Vert)]).unwrap());
+    assert_eq!(p.queries(), 3);
+    assert!(p.unstackable_loaded_ext("obj2", HorizX, "obj1", HorizX, &[("obj9", Vert)]).is_err());
+}

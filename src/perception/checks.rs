@@ -6,7 +6,8 @@
 //! centred. Surfaces are sampled by vertical ray casts; B's carrying region is the hull of its
 //! top points within `band` of its top, A's resting region the hull of its bottom points within
 //! `band` of its bottom. A is stable iff its centre of mass projects inside their intersection
-//! at least `margin` from every edge. A round side touching a flat gives a strip only
+//! at least `margin` from every edge; with objects already on A, the centre of mass of A and
+//! everything above it. A round side touching a flat gives a strip only
 //! 2√(2 r band) wide, narrower than twice the margin: rolling shapes come out unstable.
 //!
 //! Reach (§6.2): the gripper, a box, travels horizontally from the robot's side (−y) towards
@@ -38,16 +39,37 @@ impl Default for CheckParams {
     }
 }
 
-/// Is `a` in `ori_a` on top of `b` in `ori_b` unstable?
+/// Is `a` in `ori_a` on top of `b` in `ori_b` unstable? The case of [`unstackable_loaded`]
+/// with nothing on `a`.
 pub fn unstackable(a: &Model, ori_a: Orientation, b: &Model, ori_b: Orientation, p: &CheckParams) -> bool {
+    unstackable_loaded(a, ori_a, b, ori_b, &[], p)
+}
+
+/// Is `a` in `ori_a` on `b` in `ori_b` unstable while `above` (bottom to top, each centred on
+/// the one below) stands on `a`? What must stay over the contact of `a` and `b` is the centre
+/// of mass of `a` and everything above it.
+pub fn unstackable_loaded(a: &Model, ori_a: Orientation, b: &Model, ori_b: Orientation, above: &[(&Model, Orientation)], p: &CheckParams) -> bool {
     let pose_b = b.pose(ori_b, 0.0, [0.0, 0.0], 0.0);
     let top = tight_aabb(&b.shape, &pose_b).maxs.z;
     let pose_a = a.pose(ori_a, 0.0, [0.0, 0.0], top);
     let carrying = surface_band(b, &pose_b, true, p);
     let resting = surface_band(a, &pose_a, false, p);
     let support = clip(&carrying, &resting);
-    let com = pose_a.transform_point(a.com);
+    let com = stack_com(a, &pose_a, above);
     inner_distance(&support, Vec2::new(com.x, com.y)) < p.margin
+}
+
+/// Mass-weighted centre of `a` at `pose_a` and of `above` stacked on it in order.
+fn stack_com(a: &Model, pose_a: &Pose, above: &[(&Model, Orientation)]) -> Vec3 {
+    let mut top = tight_aabb(&a.shape, pose_a).maxs.z;
+    let (mut moment, mut mass) = (pose_a.transform_point(a.com) * a.mass, a.mass);
+    for &(m, ori) in above {
+        let pose = m.pose(ori, 0.0, [0.0, 0.0], top);
+        top = tight_aabb(&m.shape, &pose).maxs.z;
+        moment += pose.transform_point(m.com) * m.mass;
+        mass += m.mass;
+    }
+    moment / mass
 }
 
 /// Does `blocker` at `loc` in `ori` block the gripper's approach to `target` at `loc2` in `ori2`?
@@ -163,6 +185,33 @@ mod tests {
         assert!(unstackable(m("R20"), HorizX, m("S40_40_G"), HorizX, &p));
         // A flat nut is fine on a big nut.
         assert!(!unstackable(m("M20"), Vert, m("M30"), Vert, &p));
+    }
+
+    #[test]
+    fn the_load_above_counts_in_a_stack() {
+        let db = ModelDb::builtin();
+        let m = |n: &str| db.get(n).unwrap();
+        let p = CheckParams::default();
+        // Instance 3's order: the small profile on the big one carries a vertical bolt.
+        assert!(!unstackable_loaded(m("F20_20_B"), HorizX, m("S40_40_G"), HorizX, &[(m("M20_100"), Vert)], &p));
+        // Nothing above is the pairwise check.
+        for (a, oa, b, ob) in [("M20_100", HorizX, "F20_20_B", HorizX), ("M20_100", Vert, "S40_40_B", HorizY)] {
+            assert_eq!(unstackable_loaded(m(a), oa, m(b), ob, &[], &p), unstackable(m(a), oa, m(b), ob, &p));
+        }
+        // A standing F20 carrying a lying bolt: the bolt's centre of mass lies towards its head,
+        // which pulls the common one off the 20 mm square support by the mass ratio.
+        let (f20, bolt) = (m("F20_20_B"), m("M20_100"));
+        let pose = f20.pose(Vert, 0.0, [0.0, 0.0], 0.0);
+        let head_offset = bolt.pose(HorizX, 0.0, [0.0, 0.0], 0.0).transform_point(bolt.com).x;
+        let com = stack_com(f20, &pose, &[(bolt, HorizX)]);
+        let expected = head_offset * bolt.mass / (bolt.mass + f20.mass);
+        assert!((com.x - expected).abs() < 1e-4 && expected.abs() > 0.005, "{com:?} vs {expected}");
+        // 10 mm − 6 mm leaves 4 mm: stable at a 3 mm margin, unstable at 5 mm, where the
+        // unloaded profile (10 mm from every edge) is still stable.
+        let strict = CheckParams { margin: 0.005, ..CheckParams::default() };
+        assert!(!unstackable_loaded(f20, Vert, m("S40_40_G"), HorizX, &[(bolt, HorizX)], &p));
+        assert!(unstackable_loaded(f20, Vert, m("S40_40_G"), HorizX, &[(bolt, HorizX)], &strict));
+        assert!(!unstackable(f20, Vert, m("S40_40_G"), HorizX, &strict));
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! module only resolves names, skips recognitions the geometry cannot need, and parses
 //! oracle arguments.
 
-use super::checks::{CheckParams, may_block, reach_blocked, unstackable};
+use super::checks::{CheckParams, may_block, reach_blocked, unstackable_loaded};
 use super::error::{PerceptionError, Result};
 use super::geometry::{Cell, Grid, Orientation};
 use super::models::ModelDb;
@@ -21,9 +21,17 @@ pub trait ShapeSource {
 
     /// `unstackable_ext(Obj, Ori, Obj2, Ori2)`: Obj in Ori on Obj2 in Ori2 is unstable.
     fn unstackable_ext(&mut self, obj: &str, ori: Orientation, obj2: &str, ori2: Orientation) -> Result<bool> {
+        self.unstackable_loaded_ext(obj, ori, obj2, ori2, &[])
+    }
+
+    /// Obj in Ori on Obj2 in Ori2 is unstable while the objects `above` (bottom to top, in
+    /// their orientations) stand on Obj; recognises Obj, Obj2 and each of them.
+    fn unstackable_loaded_ext(&mut self, obj: &str, ori: Orientation, obj2: &str, ori2: Orientation, above: &[(&str, Orientation)]) -> Result<bool> {
         let (a, b) = (self.model_of(obj)?, self.model_of(obj2)?);
+        let load = above.iter().map(|&(name, o)| Ok((self.model_of(name)?, o))).collect::<Result<Vec<_>>>()?;
         let db = self.db();
-        Ok(unstackable(&db.models[a], ori, &db.models[b], ori2, &CheckParams::default()))
+        let load: Vec<_> = load.into_iter().map(|(m, o)| (&db.models[m], o)).collect();
+        Ok(unstackable_loaded(&db.models[a], ori, &db.models[b], ori2, &load, &CheckParams::default()))
     }
 
     /// `reach_blocked_ext(Obj, Loc, Ori, Obj2, Loc2, Ori2)`: Obj at Loc in Ori blocks the
