@@ -86,3 +86,62 @@ fn bad_scene_files_are_located() {
     let msg = Scene::load(&path, &db).unwrap_err().to_string();
     assert!(msg.contains("bad-scene.toml") && msg.contains("unknown model `X9`"), "{msg}");
 }
+
+#[test]
+fn bad_scene_values_are_errors_naming_the_file() {
+    let db = ModelDb::builtin();
+    let path = tmp("bad-values.toml");
+    let grid = "[grid]\ncols = 5\nrows = 3\ncell = 0.15\n";
+    let object = "[[object]]\nname = \"a\"\nmodel = \"M20\"\ncell = \"loc_0x0\"\norientation = \"vert\"\n";
+    let camera = |extra: &str| format!("[camera]\nposition = [0.0, -0.5, 0.75]\ntarget = [0.0, 0.2, 0.0]\nfx = 571.0\nfy = 571.0\ncx = 319.5\ncy = 239.5\n{extra}");
+    let cases = [
+        (format!("{grid}{}", camera("width = 100000\nheight = 480\n")), "width and height"),
+        (format!("{grid}{}", camera("width = 640\nheight = 480\n")).replace("target = [0.0, 0.2, 0.0]", "target = [0.0, -0.5, 0.0]"), "straight up or down"),
+        ("[grid]\ncols = 5\nrows = 3\ncell = inf\n".to_string(), "finite cell"),
+        (format!("table = [0.8, -1.0]\n{grid}"), "table"),
+        (format!("{grid}tabel = 1\n"), "unknown field `tabel`"),
+        (format!("{grid}{object}[task]\nobjects = [\"a\"]\n[[task.goal]]\nobject = \"obj2\"\ncell = \"loc_1x0\"\n"), "goals name task objects"),
+        (format!("{grid}{object}[task]\nobjects = [\"a\"]\n[[task.goal]]\nobject = \"obj1\"\non = \"obj1\"\n"), "another task object"),
+        (format!("{grid}{object}[task]\nobjects = [\"a\"]\n[[task.goal]]\nobject = \"obj1\"\ncell = \"loc_9x0\"\n"), "off the 5x3 grid"),
+    ];
+    for (text, problem) in cases {
+        std::fs::write(&path, &text).unwrap();
+        let msg = Scene::load(&path, &db).unwrap_err().to_string();
+        assert!(msg.contains("bad-values.toml") && msg.contains(problem), "{msg}");
+    }
+    // Positions count characters: the error is in column 8 after a two-byte character.
+    std::fs::write(&path, "name = \"é\"\ngrid = 5\n").unwrap();
+    let msg = Scene::load(&path, &db).unwrap_err().to_string();
+    assert!(msg.contains("bad-values.toml: line 2, column 8"), "{msg}");
+}
+
+#[test]
+fn a_ply_header_claiming_too_many_vertices_is_truncated_not_a_crash() {
+    let ply = tmp("huge.ply");
+    std::fs::write(&ply, "ply\nformat binary_little_endian 1.0\nelement vertex 999999999999999\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n").unwrap();
+    let msg = io::read_cloud(&ply).unwrap_err().to_string();
+    assert!(msg.contains("huge.ply") && msg.contains("truncated"), "{msg}");
+}
+
+#[test]
+fn every_truncation_of_a_cloud_file_is_an_error() {
+    let cloud = Cloud { width: 2, height: 1, points: vec![[0.0, 0.0, 1.0], [0.1, 0.0, 1.0]], colours: vec![[1, 2, 3]; 2] };
+    for (name, binary) in [("t.pcd", true), ("t2.pcd", false), ("t.ply", true), ("t2.ply", false)] {
+        let path = tmp(name);
+        if name.ends_with(".pcd") {
+            io::write_pcd(&path, &cloud, binary).unwrap();
+        } else {
+            io::write_ply(&path, &cloud, binary).unwrap();
+        }
+        let bytes = std::fs::read(&path).unwrap();
+        let cut = tmp(&format!("cut-{name}"));
+        for n in 0..bytes.len() {
+            std::fs::write(&cut, &bytes[..n]).unwrap();
+            // Text formats may end on a complete earlier record; what matters is no panic and,
+            // when it fails, an error that names the file.
+            if let Err(e) = io::read_cloud(&cut) {
+                assert!(e.to_string().contains(&format!("cut-{name}")), "{name} cut at {n}: {e}");
+            }
+        }
+    }
+}

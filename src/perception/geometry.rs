@@ -87,6 +87,7 @@ impl<'de> Deserialize<'de> for Cell {
 
 /// The work area: `cols` × `rows` square cells of side `cell` metres.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Grid {
     pub cols: u32,
     pub rows: u32,

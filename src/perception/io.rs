@@ -135,7 +135,9 @@ fn read_ply(path: &Path) -> Result<Cloud> {
         return Err(PerceptionError::file(path, "PLY header lacks a format or a vertex element"));
     };
     let (width, height) = organised.filter(|(w, h): &(u32, u32)| *w as usize * *h as usize == n).unwrap_or((n as u32, 1));
-    let mut cloud = Cloud { width, height, points: Vec::with_capacity(n), colours: Vec::with_capacity(n) };
+    // The header's count is not trusted for allocation: a truncated file holds fewer.
+    let reserve = n.min(1 << 22);
+    let mut cloud = Cloud { width, height, points: Vec::with_capacity(reserve), colours: Vec::with_capacity(reserve) };
     let truncated = |k: usize| PerceptionError::file(path, format!("truncated PLY: header declares {n} vertices, data ends at vertex {k}"));
     if binary {
         let mut buf = [0u8; 15];
