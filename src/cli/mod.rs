@@ -5,8 +5,10 @@ mod bench;
 mod bench_cplus;
 mod compare;
 mod experiment;
+mod output;
 mod perceive;
 mod plan;
+mod render;
 pub(crate) mod solve;
 mod test;
 
@@ -37,6 +39,8 @@ enum Command {
     Compare(compare::CompareArgs),
     /// Perceive a scene (simulated Kinect frame) or a captured cloud: objects, cells, orientations.
     Perceive(perceive::PerceiveArgs),
+    /// Write a scene's pictures: colour and depth images, segmentation overlay, grid figure (SVG).
+    Render(render::RenderArgs),
     /// Run domains against their expected answers (expected.json or `% expect` comments).
     Test(test::TestArgs),
     /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl).
@@ -56,6 +60,7 @@ pub fn run() -> ExitCode {
         Command::Compare(a) => return compare::run(a),
         Command::Test(a) => return test::run(a),
         Command::Perceive(args) => perceive::run(args),
+        Command::Render(args) => render::run(args),
         Command::Plan(args) => return plan::run(args),
         Command::Experiment(args) => experiment::run(args),
         Command::Bench(target) => bench::run(target),
