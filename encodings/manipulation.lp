@@ -27,11 +27,11 @@ h(ori_is(O),R,0) :- init(O,_,R).
 % Stability.
 :- o(move(O,O1,R),true,t-1), obj(O1), h(ori_is(O1),R1,t-1), @unstackable_ext(O,R,O1,R1) = 1.
 
-% Reach: picking an object, and placing one in a cell.
-:- o(move(O,_,_),true,t-1), h(is_at(O),C,t-1), cell(C), h(ori_is(O),R,t-1),
-   h(is_at(O1),C1,t-1), cell(C1), h(ori_is(O1),R1,t-1), @reach_blocked_ext(O1,C1,R1,O,C,R) = 1.
-:- o(move(O,C,R),true,t-1), cell(C),
-   h(is_at(O1),C1,t-1), cell(C1), h(ori_is(O1),R1,t-1), @reach_blocked_ext(O1,C1,R1,O,C,R) = 1.
+% Reach: picking an object, and placing one in a cell. `in_cell` binds the oracle's
+% arguments to cells before the call (gringo may evaluate a call before a filter beside it).
+in_cell(O,C,R,t-1) :- h(is_at(O),C,t-1), cell(C), h(ori_is(O),R,t-1).
+:- o(move(O,_,_),true,t-1), in_cell(O,C,R,t-1), in_cell(O1,C1,R1,t-1), @reach_blocked_ext(O1,C1,R1,O,C,R) = 1.
+:- o(move(O,C,R),true,t-1), cell(C), in_cell(O1,C1,R1,t-1), @reach_blocked_ext(O1,C1,R1,O,C,R) = 1.
 
 % Effects and inertia.
 h(is_at(O),L,t)  :- o(move(O,L,_),true,t-1).

@@ -63,6 +63,10 @@ fn a_closed_pipe_ends_the_output_without_a_panic() {
         drop(child.stdout.take());
         let out = child.wait_with_output().unwrap();
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success() && !stderr.contains("panicked"), "{args:?}: {stderr}");
+        // Like other Unix filters causeway ends by SIGPIPE (the default), or exits 0 if the
+        // write's EPIPE reaches it first; never with a panic.
+        use std::os::unix::process::ExitStatusExt;
+        let quiet = out.status.success() || out.status.signal() == Some(13);
+        assert!(quiet && !stderr.contains("panicked"), "{args:?}: {:?} {stderr}", out.status);
     }
 }

@@ -110,6 +110,9 @@ impl<T: ShapeSource> Oracle for T {
         let cell = |k: usize| id(k)?.parse::<Cell>().map_err(|e| OracleError(format!("{name}: {e}")));
         let answer = match (name, args.len()) {
             ("unstackable_ext", 4) => self.unstackable_ext(id(0)?, ori(1)?, id(2)?, ori(3)?),
+            // A location that is not a cell is an object carrying the other one: reach is a
+            // question about objects standing in cells only, so such a pair never blocks.
+            ("reach_blocked_ext", 6) if !id(1)?.starts_with("loc_") || !id(4)?.starts_with("loc_") => Ok(false),
             ("reach_blocked_ext", 6) => self.reach_blocked_ext(id(0)?, cell(1)?, ori(2)?, id(3)?, cell(4)?, ori(5)?),
             _ => return Err(OracleError(format!("unknown external predicate {name}/{}", args.len()))),
         };
