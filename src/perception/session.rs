@@ -35,7 +35,7 @@ pub struct PerceivedObject {
 
 pub struct Perception {
     pub db: Arc<ModelDb>,
-    library: Arc<Library>,
+    library: SharedLibrary,
     pub grid: Grid,
     camera: Pose,
     pub objects: Vec<PerceivedObject>,
@@ -45,14 +45,20 @@ pub struct Perception {
     pub timings: Timings,
 }
 
-/// The built-in model database and its reference library, built on first use.
-pub fn builtin() -> (Arc<ModelDb>, Arc<Library>) {
-    static SHARED: OnceLock<(Arc<ModelDb>, Arc<Library>)> = OnceLock::new();
+/// The reference library, built at the first recognition: a run that recognises nothing
+/// (NONE, or a plan that needs no perception) does not pay for rendering reference views.
+pub type SharedLibrary = Arc<std::sync::LazyLock<Library, Box<dyn FnOnce() -> Library + Send>>>;
+
+/// The built-in model database and its reference library (built when first needed).
+pub fn builtin() -> (Arc<ModelDb>, SharedLibrary) {
+    static SHARED: OnceLock<(Arc<ModelDb>, SharedLibrary)> = OnceLock::new();
     SHARED
         .get_or_init(|| {
             let db = Arc::new(ModelDb::builtin());
-            let lib = Arc::new(Library::build(&db, RecognitionParams::default()));
-            (db, lib)
+            let for_library = db.clone();
+            let build: Box<dyn FnOnce() -> Library + Send> =
+                Box::new(move || Library::build(&for_library, RecognitionParams::default()));
+            (db, Arc::new(std::sync::LazyLock::new(build)))
         })
         .clone()
 }
@@ -60,7 +66,7 @@ pub fn builtin() -> (Arc<ModelDb>, Arc<Library>) {
 impl Perception {
     /// Perceive a cloud taken by the scene's camera; the scene supplies only the grid, the
     /// camera calibration and the task's names and prior cells.
-    pub fn from_cloud(db: Arc<ModelDb>, library: Arc<Library>, scene: &Scene, cloud: &Cloud, source: &str) -> Result<Perception> {
+    pub fn from_cloud(db: Arc<ModelDb>, library: SharedLibrary, scene: &Scene, cloud: &Cloud, source: &str) -> Result<Perception> {
         cloud.check(source)?;
         let camera = scene.camera();
         if (camera.width, camera.height) != (cloud.width, cloud.height) && cloud.height != 1 {
@@ -82,7 +88,7 @@ impl Perception {
     }
 
     /// Simulate the scene's camera (seeded) and perceive the frame.
-    pub fn simulate(db: Arc<ModelDb>, library: Arc<Library>, scene: &Scene, placed: &[Placed], seed: u64) -> Result<(Perception, Cloud)> {
+    pub fn simulate(db: Arc<ModelDb>, library: SharedLibrary, scene: &Scene, placed: &[Placed], seed: u64) -> Result<(Perception, Cloud)> {
         let t = Instant::now();
         let cloud = simulate_frame(&db, scene, placed, seed);
         let simulate = t.elapsed().as_secs_f64() * 1e3;
