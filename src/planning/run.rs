@@ -106,7 +106,10 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
     }
 
     // The problem goes to a file beside the domain: the frontend reads descriptions from files.
-    let dir = std::env::temp_dir().join(format!("causeway-plan-{}", std::process::id()));
+    // One folder per run: tests plan in parallel threads of one process.
+    static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let run = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("causeway-plan-{}-{run}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let domain = match &req.domain {
         Some(d) => d.clone(),
@@ -115,6 +118,7 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
     let problem_file = write(&dir.join(format!("{}.cp", scene_name(&req.scene))), &problem.to_cplus(&req.scene.display().to_string(), req.mode.grounds_externals()))?;
     let oracle_predicates = if req.mode.grounds_externals() { perception.predicates() } else { Vec::new() };
     let (desc, sources, mut diags) = read_description(&[domain, problem_file], &CheckOptions { oracle_predicates }, false);
+    let _ = std::fs::remove_dir_all(&dir); // the sources keep the texts for diagnostics
     let query = desc.queries.first().cloned();
     let program = match (&query, diags.has_errors()) {
         (Some(q), false) => translate(&desc, Some(q), &sources, Encoding::Standard, &mut diags),
