@@ -120,8 +120,12 @@ pub struct Diagnostics {
 }
 
 impl Diagnostics {
+    /// Add a diagnostic; the same problem found twice at the same place is reported once.
     pub fn push(&mut self, d: Diagnostic) {
-        self.list.push(d);
+        let dup = self.list.iter().any(|o| o.span == d.span && o.message == d.message && o.severity == d.severity);
+        if !dup {
+            self.list.push(d);
+        }
     }
 
     pub fn error(&mut self, span: impl Into<Option<Span>>, message: impl Into<String>) {

@@ -100,7 +100,27 @@ impl<'a> Checker<'a> {
         let max_additive = self.desc.max_additive;
         let v = ground_int(e, &|n| (n == "maxAdditive").then_some(max_additive).flatten());
         if v.is_none() {
-            self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros");
+            // Name the identifier that has no value: usually a macro or `maxAdditive` that the
+            // including file was meant to define.
+            let mut unknown = None;
+            e.walk(&mut |x| {
+                if let ExprKind::Ident(n) | ExprKind::Var(n) = &x.kind {
+                    if unknown.is_none() && !(n == "maxAdditive" && max_additive.is_some()) {
+                        unknown = Some((n.clone(), x.span));
+                    }
+                }
+            });
+            match unknown {
+                Some((n, span)) => self.diags.push(
+                    Diagnostic::error(span, format!("`{n}` has no integer value here"))
+                        .with_help(if n == "maxAdditive" {
+                            "declare it with `:- maxAdditive :: N.` before this point".to_string()
+                        } else {
+                            format!("define it as a macro (`:- macros {n} -> …`) before this point, or include this file from one that does")
+                        }),
+                ),
+                None => self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros"),
+            }
         }
         v
     }
