@@ -82,6 +82,16 @@ pub enum Severity {
     Warning,
 }
 
+impl Severity {
+    /// The word diagnostics print (`file:line:col: error: …`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        }
+    }
+}
+
 /// A problem found in the input, with where it is.
 #[derive(Clone, Debug)]
 pub struct Diagnostic {
@@ -193,10 +203,7 @@ impl miette::Diagnostic for Report {
 /// Render one diagnostic: a `file:line:col: severity: message` line that tools can grep,
 /// followed by miette's snippet with a caret.
 pub fn render(d: &Diagnostic, sources: &SourceMap) -> String {
-    let sev = match d.severity {
-        Severity::Error => "error",
-        Severity::Warning => "warning",
-    };
+    let sev = d.severity.as_str();
     let mut out = match d.span {
         Some(s) => format!("{}: {sev}: {}\n", sources.locate(s), d.message),
         None => format!("{sev}: {}\n", d.message),

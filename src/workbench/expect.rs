@@ -15,20 +15,8 @@ pub struct QueryExpect {
     pub models: Option<usize>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Level {
-    Error,
-    Warning,
-}
-
-impl Level {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Level::Error => "error",
-            Level::Warning => "warning",
-        }
-    }
-}
+/// The severity a diagnostic expectation asks for: the frontend's own.
+pub use crate::diag::Severity as Level;
 
 /// Where a diagnostic points: `file` is `None` for the `.cp` file the expectation is in.
 #[derive(Clone, Debug, PartialEq, Eq)]
