@@ -90,3 +90,13 @@ fn dump_ground_writes_the_ground_program() {
     assert!(text.contains("h(on(3),p1,0)."), "the initial state is a fact");
     assert!(text.contains("h(on(1),1,1) :- o(move(1,1),true,0)."), "{}", &text[..text.len().min(2000)]);
 }
+
+#[test]
+fn where_goals_take_rigid_constants_as_arguments() {
+    let (code, out, err) = causeway(&["solve", "tests/data/where_rigid.cp", "--models", "0", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["maxstep"], 1);
+    assert_eq!(v["model_count"], 1);
+    assert_eq!(v["models"][0]["actions"][0], serde_json::json!(["go(c)"]));
+}

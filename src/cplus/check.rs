@@ -554,6 +554,20 @@ impl<'a> Checker<'a> {
         if let Some(w) = &law.where_ {
             sc.allow_predicates = true;
             if let Some(f) = self.formula(w, &mut sc) {
+                // A `where` condition has no time of its own: it may read rigid constants only.
+                let mut timed = None;
+                visit_atoms(&f, &mut |c| {
+                    if !self.desc.constants[c].is_rigid() {
+                        timed.get_or_insert(c);
+                    }
+                });
+                if let Some(c) = timed {
+                    self.diags.push(
+                        Diagnostic::error(w.span, format!("`where` conditions cannot mention `{}`, which changes over time", self.desc.constants[c].name))
+                            .with_help("move the condition into the law's `if` or `after` part; `where` is for rigid constants and arithmetic"),
+                    );
+                    return;
+                }
                 sc.conditions.push(f);
             }
         }

@@ -635,8 +635,15 @@ impl Translator<'_> {
                 body.push(format!("{at} {} {bt}", cmp_text(op)));
             }
             Formula::Pred { name, args, oracle } => {
-                let mut d = Vec::new();
-                let args: Vec<String> = args.iter().map(|a| self.term_at(a, &mut d, times)).collect();
+                let mut derefs = Vec::new();
+                let texts: Vec<String> = args.iter().map(|a| self.term_at(a, &mut derefs, times)).collect();
+                if !derefs.is_empty() {
+                    let (name, oracle) = (name.clone(), *oracle);
+                    let rebuild = move |(args, _): (Vec<Term>, Term)| Formula::Pred { name, args, oracle };
+                    let ex = self.deref_formula(derefs, rebuild, args, &Term::Int(0));
+                    return self.compile(&ex, positive, mode, times, body, out);
+                }
+                let args = texts;
                 let call = format!("{name}({})", args.join(","));
                 body.push(match (oracle, positive) {
                     (true, p) => format!("@{call} = {}", if p { 1 } else { 0 }),
@@ -1006,7 +1013,6 @@ fn is_oracle_call(f: &Formula) -> bool {
 fn conjuncts(f: &Formula) -> Vec<&Formula> {
     match f {
         Formula::And(xs) => xs.iter().flat_map(conjuncts).collect(),
-        Formula::At(_, x) if matches!(**x, Formula::And(_)) => vec![f],
         _ => vec![f],
     }
 }
