@@ -136,7 +136,7 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
             let (desc, sources, mut diags) = read_description(std::slice::from_ref(file), &CheckOptions::default(), false);
             let query = match req.query {
                 Some(l) => desc.query(l).cloned(),
-                None => desc.query("0").or(desc.queries.first()).cloned(),
+                None => desc.default_query().cloned(),
             };
             if !diags.has_errors() && query.is_none() {
                 diags.error(None, format!("{}: no such query", file.display()));

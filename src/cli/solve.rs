@@ -121,7 +121,7 @@ fn pick_query(desc: &Description, label: Option<&str>, diags: &mut Diagnostics) 
                 None
             }
         },
-        None => desc.query("0").or(desc.queries.first()).cloned(),
+        None => desc.default_query().cloned(),
     }
 }
 

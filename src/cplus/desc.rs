@@ -224,4 +224,9 @@ impl Description {
     pub fn query(&self, label: &str) -> Option<&Query> {
         self.queries.iter().find(|q| q.label == label)
     }
+
+    /// The query answered when none is named: label 0 (CCalc's unlabeled query), else the first.
+    pub fn default_query(&self) -> Option<&Query> {
+        self.query("0").or(self.queries.first())
+    }
 }
