@@ -13,6 +13,7 @@ const SNAPSHOTS: &[(&str, &str)] = &[
     ("counter", "tests/cplus/counter.cp"),
     ("delivery", "tests/cplus/delivery.cp"),
     ("dogs", "tests/cplus/dogs.cp"),
+    ("static_nonexec", "tests/cplus/static_nonexec.cp"),
 ];
 
 #[test]

@@ -66,6 +66,7 @@ pub fn translate(
         component,
         head_component: None,
         timeless: Vec::new(),
+        impossible: BTreeSet::new(),
     };
     t.run(query)
 }
@@ -88,6 +89,9 @@ struct Translator<'a> {
     /// Definitions of auxiliary atoms for formulas about rigid constants and arithmetic
     /// only: they hold at every step, so they are defined once, in `base`, without a time.
     timeless: Vec<String>,
+    /// Exogenous actions with values that a `nonexecutable` law rules out by its `where`
+    /// conditions alone: their choice rules skip those values (`impossible/2`).
+    impossible: BTreeSet<ConstId>,
 }
 
 /// Where a rule is emitted and which time its state and action atoms carry.
@@ -136,6 +140,9 @@ impl Translator<'_> {
         let mut step = String::new();
         let mut check = String::new();
 
+        for law in &self.desc.laws {
+            self.statically_impossible(law, &mut base);
+        }
         self.constant_rules(&mut base, &mut step);
         if let Some(strong) = self.desc.noconcurrency {
             self.noconcurrency(strong, &mut step);
@@ -227,7 +234,7 @@ impl Translator<'_> {
 
     /// Existence and uniqueness of values, and the free choices each kind of constant has.
     fn constant_rules(&mut self, base: &mut String, step: &mut String) {
-        for c in &self.desc.constants {
+        for (id, c) in self.desc.constants.iter().enumerate() {
             let vars: Vec<String> = (1..=c.args.len()).map(|i| format!("X{i}")).collect();
             let term = if vars.is_empty() { c.name.clone() } else { format!("{}({})", c.name, vars.join(",")) };
             let bind: Vec<String> = c.args.iter().zip(&vars).map(|(d, v)| format!("sort({},{v})", self.domain(*d))).collect();
@@ -262,7 +269,8 @@ impl Translator<'_> {
                     }
                 }
                 ConstKind::ExogenousAction => {
-                    let _ = writeln!(step, "1 {{ o({term},V,§-1) : sort({dom},V) }} 1{guard}.");
+                    let allowed = if self.impossible.contains(&id) { format!(", not impossible({term},V)") } else { String::new() };
+                    let _ = writeln!(step, "1 {{ o({term},V,§-1) : sort({dom},V){allowed} }} 1{guard}.");
                 }
                 ConstKind::Action => {
                     let _ = writeln!(step, "{}", self.unique(&format!("o({term},V,§-1)"), &dom, &comma));
@@ -334,6 +342,47 @@ impl Translator<'_> {
     }
 
     // ------------------------------------------------------------------ laws
+
+    /// `nonexecutable a=v where W`, with W about the law's variables only (no constants, no
+    /// oracle), forbids those values of `a` at every step. Saying so in the action's choice
+    /// rule keeps the grounder from making the atoms at all, instead of making them and every
+    /// rule that mentions them only for the constraint to rule them out (ferryman: 256
+    /// crossings of which 14 are possible). The law itself is still translated.
+    fn statically_impossible(&mut self, law: &CheckedLaw, base: &mut String) {
+        let LawBody::Causal { head: Head::False, cond, prior } = &law.body else { return };
+        // `nonexecutable` reads its action in `after`; `caused false if a` in `if`.
+        let parts: Vec<&Formula> = conjuncts(cond).into_iter().chain(prior.iter().flat_map(conjuncts)).collect();
+        let is_action_atom = |f: &Formula| match f {
+            Formula::Atom(c, v) => {
+                self.desc.constants[c.id].kind == ConstKind::ExogenousAction && c.args.iter().chain([v]).all(is_static_term)
+            }
+            _ => false,
+        };
+        let (actions, rest): (Vec<&Formula>, Vec<&Formula>) = parts.into_iter().partition(|f| is_action_atom(f));
+        let [Formula::Atom(action, value)] = actions.as_slice() else { return };
+        if !rest.iter().copied().chain(&law.condition).all(is_static_formula) {
+            return;
+        }
+        self.var_doms = law.vars.iter().cloned().collect();
+        let times = Times { state: "0".into(), horizon: "0".into() };
+        let mut out = Out { rules: Vec::new(), part: Part::Base };
+        let mut body = Vec::new();
+        for f in rest {
+            self.compile(f, true, Mode::Plain, &times, &mut body, &mut out);
+        }
+        self.conditions(&law.condition, &times, &mut body, &mut out);
+        let mut derefs = Vec::new();
+        let term = self.const_term(action, &mut derefs);
+        let value = self.term(value, &mut derefs);
+        let body = self.complete_law(&law.vars, body);
+        let _ = writeln!(base, "% {}: values ruled out at every step", self.sources.locate(law.span));
+        for r in out.rules {
+            let _ = writeln!(base, "{r}");
+        }
+        let body = if body.is_empty() { String::new() } else { format!(" :- {}", body.join(", ")) };
+        let _ = writeln!(base, "impossible({term},{value}){body}.");
+        self.impossible.insert(action.id);
+    }
 
     fn law(&mut self, law: &CheckedLaw, base: &mut String, step: &mut String) {
         self.var_doms = law.vars.iter().cloned().collect();
@@ -998,6 +1047,32 @@ fn cmp_text(c: Cmp) -> &'static str {
         Cmp::Gt => ">",
         Cmp::Le => "<=",
         Cmp::Ge => ">=",
+    }
+}
+
+/// A term the grounder evaluates: no constants, no horizon, no time stamps.
+fn is_static_term(t: &Term) -> bool {
+    match t {
+        Term::Var(_) | Term::Int(_) => true,
+        Term::Obj(_, args) => args.iter().all(is_static_term),
+        Term::Arith(_, a, b) => is_static_term(a) && is_static_term(b),
+        Term::Neg(a) | Term::Abs(a) => is_static_term(a),
+        Term::Const(_) | Term::Maxstep | Term::At(..) => false,
+    }
+}
+
+/// A condition the grounder decides alone: comparisons of static terms, sort restrictions
+/// and predicates of the ASP program (not an oracle's, whose calls are counted where they
+/// are made).
+fn is_static_formula(f: &Formula) -> bool {
+    match f {
+        Formula::True | Formula::False => true,
+        Formula::Cmp(_, a, b) => is_static_term(a) && is_static_term(b),
+        Formula::InSort(t, _) => is_static_term(t),
+        Formula::Pred { args, oracle, .. } => !oracle && args.iter().all(is_static_term),
+        Formula::Not(x) => is_static_formula(x),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().all(is_static_formula),
+        Formula::Atom(..) | Formula::VarAtom { .. } | Formula::Quant { .. } | Formula::At(..) => false,
     }
 }
 
