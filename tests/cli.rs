@@ -88,7 +88,9 @@ fn dump_ground_writes_the_ground_program() {
     let text = std::fs::read_to_string(&path).unwrap();
     let _ = std::fs::remove_file(&path);
     assert!(text.contains("h(on(3),p1,0)."), "the initial state is a fact");
-    assert!(text.contains("h(on(1),1,1) :- o(move(1,1),true,0)."), "{}", &text[..text.len().min(2000)]);
+    assert!(text.contains("h(on(1),2,1) :- o(move(1,2),true,0)."), "{}", &text[..text.len().min(2000)]);
+    // `nonexecutable move(D, D1) where D >= D1` rules the atom out before grounding.
+    assert!(!text.contains("o(move(1,1),true,0)"), "a statically impossible move was grounded");
 }
 
 #[test]
@@ -99,4 +101,29 @@ fn where_goals_take_rigid_constants_as_arguments() {
     assert_eq!(v["maxstep"], 1);
     assert_eq!(v["model_count"], 1);
     assert_eq!(v["models"][0]["actions"][0], serde_json::json!(["go(c)"]));
+}
+
+/// `translate --incmode` runs alone under the embedded clingo and finds what `solve` finds:
+/// blocks needs 4 steps (and its range starts at 0); counter's query 2 ranges over 1..3, so
+/// clingo must not stop at length 0; query 3 has no model in its range.
+#[test]
+fn translation_with_incmode_runs_under_the_embedded_clingo() {
+    let dir = std::env::temp_dir().join(format!("causeway-incmode-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (file, query, code, length) in
+        [("encodings/blocks.cp", "0", 10, Some(4)), ("tests/cplus/counter.cp", "2", 10, Some(1)), ("tests/cplus/counter.cp", "3", 20, None)]
+    {
+        let (c, program, err) = causeway(&["translate", file, "--query", query, "--incmode"]);
+        assert_eq!(c, 0, "{err}");
+        let lp = dir.join(format!("q{query}.lp"));
+        std::fs::write(&lp, program).unwrap();
+        let (c, out, err) = causeway(&["clingo", lp.to_str().unwrap(), "--project=show", "--warn=none"]);
+        assert_eq!(c, code, "{file} query {query}: {out}{err}");
+        // clingo prints one "Solving..." per horizon it solves, from 0.
+        let calls = out.matches("Solving...").count();
+        if let Some(n) = length {
+            assert_eq!(calls, n + 1, "{file} query {query}: {out}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -2,8 +2,9 @@
 //!
 //! Each run is a separate `causeway solve` process (as a user would run it), so the wall time
 //! includes start-up, reading, translation and output, and peak memory is that process's own.
-//! The time clingo itself spends (grounding + solving, from the run's statistics) is shown
-//! beside it, so the overhead of our pipeline is visible.
+//! Beside it, clingo alone: the program we emit (`translate --incmode`) run by the clingo
+//! application linked into causeway (`causeway clingo`), also as separate processes, with the
+//! options our pipeline gives clingo, so the overhead of the pipeline is visible.
 
 use crate::cli::solve::Format;
 use clap::Args;
@@ -38,7 +39,6 @@ struct Entry {
 
 struct Run {
     wall_s: f64,
-    clingo_s: f64,
     peak_mb: f64,
     result: String,
     maxstep: Option<u32>,
@@ -56,19 +56,24 @@ pub fn run(args: CplusBench) -> Result<(), String> {
         if args.only.as_ref().is_some_and(|o| !name.contains(o.as_str())) {
             continue;
         }
+        let program = emitted_program(&exe, &args.suite, &e)?;
         let mut runs = Vec::new();
+        let mut alone = Vec::new();
         for _ in 0..args.runs.max(1) {
             runs.push(run_once(&exe, &args.suite, &e)?);
+            alone.push(clingo_alone(&exe, program.path(), &e)?);
         }
-        let ok = runs.iter().all(|r| r.result == e.result && (e.maxstep.is_none() || r.maxstep == e.maxstep));
+        let ok = runs.iter().all(|r| r.result == e.result && (e.maxstep.is_none() || r.maxstep == e.maxstep))
+            && alone.iter().all(|r| r.result == e.result);
         let wall = median(runs.iter().map(|r| r.wall_s).collect());
-        let clingo = median(runs.iter().map(|r| r.clingo_s).collect());
+        let clingo = median(alone.iter().map(|r| r.wall_s).collect());
         let peak = runs.iter().map(|r| r.peak_mb).fold(0.0, f64::max);
+        let clingo_peak = alone.iter().map(|r| r.peak_mb).fold(0.0, f64::max);
         let peer_s = peer.iter().find(|(n, _)| *n == name).map(|(_, t)| *t);
         rows.push(json!({
             "instance": name, "ok": ok, "maxstep": runs[0].maxstep,
             "ours_s": wall, "peer_s": peer_s, "ratio": peer_s.map(|p| wall / p),
-            "peak_mb": peak, "clingo_s": clingo, "overhead": wall / clingo.max(1e-9),
+            "peak_mb": peak, "clingo_s": clingo, "clingo_peak_mb": clingo_peak, "overhead": wall / clingo.max(1e-9),
         }));
     }
     match args.format {
@@ -79,13 +84,14 @@ pub fn run(args: CplusBench) -> Result<(), String> {
 }
 
 fn print_table(rows: &[serde_json::Value], runs: usize) {
-    println!("median of {runs} runs, first plan; peer = Cplus2ASP v3.1 (incremental) from the suite's README");
-    println!("| instance | length | ours (s) | peer (s) | ours/peer | peak MB | clingo (s) | ours/clingo |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("median of {runs} runs, first plan; peer = Cplus2ASP v3.1 (incremental) from the suite's README;");
+    println!("clingo = the emitted program alone under clingo's incmode (`causeway clingo`)");
+    println!("| instance | length | ours (s) | peer (s) | ours/peer | peak MB | clingo (s) | clingo peak MB | ours/clingo |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let f = |k: &str| r[k].as_f64().map_or("–".to_string(), |v| format!("{v:.2}"));
         println!(
-            "| {}{} | {} | {} | {} | {} | {:.0} | {} | {} |",
+            "| {}{} | {} | {} | {} | {} | {:.0} | {} | {:.0} | {} |",
             r["instance"].as_str().unwrap_or(""),
             if r["ok"] == true { "" } else { " (WRONG ANSWER)" },
             r["maxstep"],
@@ -94,6 +100,7 @@ fn print_table(rows: &[serde_json::Value], runs: usize) {
             f("ratio"),
             r["peak_mb"].as_f64().unwrap_or(0.0),
             f("clingo_s"),
+            r["clingo_peak_mb"].as_f64().unwrap_or(0.0),
             f("overhead"),
         );
     }
@@ -116,14 +123,64 @@ fn run_once(exe: &Path, suite: &Path, e: &Entry) -> Result<Run, String> {
         return Err(format!("{}: causeway solve exited with {status}", e.files[0]));
     }
     let v: serde_json::Value = serde_json::from_str(&out).map_err(|err| format!("{}: unreadable output: {err}", e.files[0]))?;
-    let stat = |k: &str| v["stats"][k].as_f64().unwrap_or(0.0);
     Ok(Run {
         wall_s,
-        clingo_s: stat("ground_s") + stat("solve_s"),
         peak_mb: peak_kb as f64 / 1024.0,
         result: v["result"].as_str().unwrap_or("").to_string(),
         maxstep: v["maxstep"].as_u64().map(|m| m as u32),
     })
+}
+
+/// The program `solve` runs for this entry, as one file clingo can run alone.
+fn emitted_program(exe: &Path, suite: &Path, e: &Entry) -> Result<TempFile, String> {
+    let out = Command::new(exe)
+        .arg("translate")
+        .args(e.files.iter().map(|f| suite.join(f)))
+        .args(["--query", &e.query, "--incmode"])
+        .stderr(std::process::Stdio::null())
+        .output()
+        .map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
+    if !out.status.success() {
+        return Err(format!("{}: causeway translate failed", e.files[0]));
+    }
+    let file = TempFile::new(&instance_name(&e.files[0]));
+    std::fs::write(file.path(), &out.stdout).map_err(|err| format!("{}: {err}", file.path().display()))?;
+    Ok(file)
+}
+
+/// One run of clingo alone on the emitted program; its result from clingo's exit code.
+fn clingo_alone(exe: &Path, program: &Path, e: &Entry) -> Result<Run, String> {
+    let mut cmd = Command::new(exe);
+    cmd.arg("clingo").arg(program).args(["--project=show", "--quiet=2", "--warn=none"]);
+    cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+    let start = Instant::now();
+    let child = cmd.spawn().map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
+    let (status, peak_kb) = wait_with_rusage(child.id());
+    let wall_s = start.elapsed().as_secs_f64();
+    let result = match status {
+        10 | 30 => "SATISFIABLE",
+        20 => "UNSATISFIABLE",
+        _ => return Err(format!("{}: clingo alone exited with {status}", e.files[0])),
+    };
+    Ok(Run { wall_s, peak_mb: peak_kb as f64 / 1024.0, result: result.into(), maxstep: None })
+}
+
+/// A file in the temporary folder, removed when dropped.
+struct TempFile(PathBuf);
+
+impl TempFile {
+    fn new(stem: &str) -> TempFile {
+        TempFile(std::env::temp_dir().join(format!("causeway-bench-{}-{stem}.lp", std::process::id())))
+    }
+    fn path(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
 }
 
 /// Wait for a child and return its exit status and peak resident memory in KiB.

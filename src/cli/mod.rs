@@ -50,6 +50,12 @@ enum Command {
     /// Benchmarks.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
+    /// The clingo application linked into causeway, with clingo's own options and output
+    /// (`causeway clingo prog.lp 0 --stats`; `#include <incmode>.` works).
+    Clingo {
+        #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+        args: Vec<String>,
+    },
 }
 
 pub fn run() -> ExitCode {
@@ -64,6 +70,7 @@ pub fn run() -> ExitCode {
         Command::Plan(args) => return plan::run(args),
         Command::Experiment(args) => experiment::run(args),
         Command::Bench(target) => bench::run(target),
+        Command::Clingo { args } => return ExitCode::from(crate::solve::clingo_app(&args).clamp(0, 255) as u8),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

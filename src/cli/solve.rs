@@ -80,6 +80,10 @@ pub struct SolveArgs {
 pub struct TranslateArgs {
     #[command(flatten)]
     pub input: InputArgs,
+    /// Append clingo's incremental mode for the query's maxstep range, so the output runs
+    /// alone: `causeway clingo out.lp` (or any clingo) finds the shortest history as `solve` does.
+    #[arg(long)]
+    pub incmode: bool,
 }
 
 /// A description read and translated for one query, or the exit code of the failure.
@@ -143,13 +147,34 @@ pub fn parse_maxstep(s: &str) -> Result<MaxStep, String> {
 }
 
 pub fn run_translate(args: TranslateArgs) -> ExitCode {
-    match prepare(&args.input, &CheckOptions::default(), false) {
+    match prepare(&args.input, &CheckOptions::default(), args.incmode) {
         Ok(p) => {
             print!("{}", p.program.text());
+            if let (true, Some(q)) = (args.incmode, &p.query) {
+                print!("{}", incmode(&q.maxstep, &p.program.param));
+            }
             ExitCode::SUCCESS
         }
         Err(code) => code,
     }
+}
+
+/// clingo's `incmode` solves every horizon from 0 while below `imin` and stops at the first
+/// model after it; lengths below the range are made unsatisfiable so none is taken.
+fn incmode(maxstep: &MaxStep, param: &str) -> String {
+    let (min, max) = match *maxstep {
+        MaxStep::Exact(n) => (n, Some(n)),
+        MaxStep::Range(a, b) => (a, b),
+    };
+    let mut out = String::from("\n% clingo's incremental mode over the query's maxstep range\n#include <incmode>.\n");
+    out += &format!("#const imin = {min}.\n");
+    if let Some(b) = max {
+        out += &format!("#const imax = {}.\n", b + 1);
+    }
+    if min > 0 {
+        out += &format!("#program check({param}).\n:- query({param}), {param} < {min}.\n");
+    }
+    out
 }
 
 pub fn run_solve(args: SolveArgs) -> ExitCode {
