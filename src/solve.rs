@@ -263,6 +263,11 @@ pub trait Search {
     fn longer(&self, _accepted: usize) -> bool {
         false
     }
+    /// May `on_model` answer [`Verdict::Reject`] with actions? Only then are the action
+    /// atoms' literals looked up before each solve call.
+    fn rejects(&self) -> bool {
+        false
+    }
 }
 
 /// Accept everything: the search behind [`solve`].
@@ -366,8 +371,8 @@ fn search_program(
             ctl = c;
             read_stats(&ctl, &mut run.stats);
             match end {
-                LengthEnd::Interrupted | LengthEnd::Stopped => return Ok(run.finish(Outcome::Unknown, last_sat, false, start, &oracle)),
-                LengthEnd::Enough => return Ok(run.finish(Outcome::Satisfiable, Some(t), false, start, &oracle)),
+                LengthEnd::Interrupted | LengthEnd::Stopped => return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle)),
+                LengthEnd::Enough => return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle)),
                 LengthEnd::Exhausted { sat } => {
                     if sat {
                         last_sat = Some(t);
@@ -375,16 +380,16 @@ fn search_program(
                     let done = (opts.models == 0 || !hook.longer(run.models.len())) && !run.models.is_empty();
                     let at_end = imax.is_some_and(|m| t >= m);
                     if done || (at_end && !run.models.is_empty()) {
-                        return Ok(run.finish(Outcome::Satisfiable, last_sat, true, start, &oracle));
+                        return Ok(run.finish(&ctl, Outcome::Satisfiable, last_sat, true, start, &oracle));
                     }
                 }
             }
         }
         if timed_out {
-            return Ok(run.finish(Outcome::Unknown, last_sat, false, start, &oracle));
+            return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle));
         }
         if imax.is_some_and(|m| t >= m) {
-            return Ok(run.finish(Outcome::Unsatisfiable, None, true, start, &oracle));
+            return Ok(run.finish(&ctl, Outcome::Unsatisfiable, None, true, start, &oracle));
         }
         t += 1;
     }
@@ -409,8 +414,13 @@ struct Run {
 }
 
 impl Run {
-    fn finish(self, outcome: Outcome, maxstep: Option<u32>, exhausted: bool, start: Instant, oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Answer {
+    fn finish(self, ctl: &Ctl, outcome: Outcome, maxstep: Option<u32>, exhausted: bool, start: Instant, oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Answer {
         let mut stats = self.stats;
+        // The whole tree once, at the end: reading it after every length costs more than
+        // solving the short ones.
+        if let Ok(s) = ctl.statistics() {
+            stats.clingo = s.root().ok().and_then(|root| statistics_tree(s, root, 0));
+        }
         stats.total_s = start.elapsed().as_secs_f64();
         if let Some(o) = oracle {
             let o = o.borrow();
@@ -527,7 +537,7 @@ enum EnumEnd {
 }
 
 fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant>, wanted: usize, hook: &mut dyn Search, run: &mut Run) -> Result<(Ctl, EnumEnd), ClingoError> {
-    let lits = action_literals(&ctl)?;
+    let lits = if hook.rejects() { action_literals(&ctl)? } else { HashMap::new() };
     let mut h = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
     let mut sat = false;
     let end = loop {
@@ -584,7 +594,6 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
 fn read_stats(ctl: &Ctl, stats: &mut Stats) {
     let Ok(s) = ctl.statistics() else { return };
     let Ok(root) = s.root() else { return };
-    stats.clingo = statistics_tree(s, root, 0);
     let get = |path: &str| s.map_at(root, path).and_then(|k| s.value_get(k)).unwrap_or(0.0) as u64;
     stats.choices += get("solving.solvers.choices");
     stats.conflicts += get("solving.solvers.conflicts");

@@ -180,6 +180,10 @@ impl Search for Checker {
     fn longer(&self, accepted: usize) -> bool {
         accepted < self.wanted
     }
+
+    fn rejects(&self) -> bool {
+        self.mode == Mode::Filt
+    }
 }
 
 /// The hook of `none`, `pre` and `pre-lazy`: every model is a plan.
