@@ -787,3 +787,9 @@ pub fn clingo_app(args: &[String]) -> i32 {
     // SAFETY: `app` outlives the call; `ptrs` points into `args`, which outlives it too.
     unsafe { clingo_sys::clingo_main(&mut app, ptrs.as_ptr(), ptrs.len(), std::ptr::null_mut()) }
 }
+
+/// The version of the linked clingo library, `major.minor.revision`.
+pub fn clingo_version() -> String {
+    let (major, minor, revision) = clingo::version();
+    format!("{major}.{minor}.{revision}")
+}

@@ -2,7 +2,7 @@
 //! Table 1 with the checks of the paper's claims and write the figures; `experiment merge`
 //! joins the runs of shards and reports on them.
 
-use crate::experiment::{checks, figures, grid, rows, runner, scaling, table};
+use crate::experiment::{checks, figures, grid, provenance, rows, runner, scaling, table};
 use clap::{Args, Subcommand};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -94,7 +94,7 @@ fn options(g: &GridArgs) -> Result<runner::RunnerOptions, String> {
     }
     crate::cli::solve::parse_maxstep(&g.maxstep)?;
     let jobs = g.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    Ok(runner::RunnerOptions { timeout_s: g.timeout, maxstep: g.maxstep.clone(), jobs })
+    Ok(runner::RunnerOptions { timeout_s: g.timeout, maxstep: g.maxstep.clone(), jobs, provenance: provenance::current() })
 }
 
 fn run_grid(g: &GridArgs, specs: Vec<grid::RunSpec>, runs_file: &Path) -> Result<Vec<Value>, String> {

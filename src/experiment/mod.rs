@@ -6,6 +6,7 @@
 pub mod checks;
 pub mod figures;
 pub mod grid;
+pub mod provenance;
 pub mod rows;
 pub mod runner;
 pub mod scaling;

@@ -18,6 +18,8 @@ pub struct RunnerOptions {
     pub timeout_s: f64,
     pub maxstep: String,
     pub jobs: usize,
+    /// Fields every row carries (`provenance::current`).
+    pub provenance: Value,
 }
 
 /// Run every spec not yet in `runs_file`, appending a row per run. Returns the rows written.
@@ -58,7 +60,7 @@ pub fn run_all(specs: &[RunSpec], runs_file: &Path, opts: &RunnerOptions) -> Res
 
 /// One child process, its output turned into a row whatever happened.
 pub fn run_one(exe: &Path, spec: &RunSpec, opts: &RunnerOptions) -> Value {
-    let identity = json!({
+    let mut identity = json!({
         "scene": crate::planning::run::scene_name(&spec.scene),
         "scene_file": spec.scene.display().to_string(),
         "mode": spec.mode,
@@ -66,6 +68,9 @@ pub fn run_one(exe: &Path, spec: &RunSpec, opts: &RunnerOptions) -> Value {
         "run": spec.run,
         "seed": spec.seed,
     });
+    if let (Some(r), Some(p)) = (identity.as_object_mut(), opts.provenance.as_object()) {
+        r.extend(p.clone());
+    }
     let start = Instant::now();
     let child = Command::new(exe)
         .args(["plan", &spec.scene.display().to_string(), "--mode", &spec.mode, "--plans", &spec.target.to_string()])

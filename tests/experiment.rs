@@ -1,0 +1,80 @@
+//! The experiment runner end to end on the cheapest instance: rows with the documented keys
+//! and their provenance, the report files, resuming without rerunning, and shards that merge
+//! into the same grid.
+
+use std::path::Path;
+use std::process::Command;
+
+fn causeway(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .expect("run causeway");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+fn rows(dir: &Path) -> Vec<serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("runs.jsonl")).expect("runs.jsonl");
+    text.lines().map(|l| serde_json::from_str(l).expect("one JSON object per line")).collect()
+}
+
+const GRID: [&str; 9] = ["--scenes", "scenes/instance2.toml", "--modes", "none,filt", "--plans", "1", "--runs", "2", "--jobs"];
+
+#[test]
+fn grid_rows_resume_and_shards() {
+    let root = std::env::temp_dir().join(format!("causeway-experiment-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    let all = root.join("all");
+    let mut args: Vec<&str> = vec!["experiment"];
+    args.extend(GRID);
+    args.extend(["1", "--out", all.to_str().unwrap()]);
+    let (code, out, err) = causeway(&args);
+    assert_eq!(code, 0, "{out}{err}");
+    let written = rows(&all);
+    assert_eq!(written.len(), 4, "2 modes × 1 target × 2 runs");
+    for r in &written {
+        for k in [
+            "scene", "mode", "target", "run", "seed", "feasible", "infeasible", "perception_queries", "cache_hits", "solver_calls",
+            "nogoods", "timed_out", "times_s", "peak_rss_mb", "status", "host", "git_sha", "causeway_version", "clingo_version",
+        ] {
+            assert!(r.get(k).is_some(), "row lacks {k}: {r}");
+        }
+        assert_eq!(r["scene"], "instance2");
+        assert_eq!(r["clingo_version"], "5.6.2");
+    }
+    for f in ["table.md", "table.csv", "figure3.svg"] {
+        assert!(all.join(f).exists(), "{f} missing");
+    }
+
+    // Again into the same folder: nothing is rerun.
+    let (code, out, err) = causeway(&args);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(err.contains("resuming: 4 of 4 runs"), "{err}");
+    assert_eq!(rows(&all).len(), 4);
+
+    // Two shards cover the grid once, and merge into the same set of runs.
+    let mut shard_dirs = Vec::new();
+    for i in 1..=2 {
+        let dir = root.join(format!("shard{i}"));
+        let shard = format!("{i}/2");
+        let mut a: Vec<&str> = vec!["experiment"];
+        a.extend(GRID);
+        a.extend(["1", "--shard", &shard, "--out", dir.to_str().unwrap()]);
+        let (code, out, err) = causeway(&a);
+        assert_eq!(code, 0, "{out}{err}");
+        shard_dirs.push(dir);
+    }
+    let sizes: Vec<usize> = shard_dirs.iter().map(|d| rows(d).len()).collect();
+    assert_eq!(sizes.iter().sum::<usize>(), 4, "{sizes:?}");
+    let merged = root.join("merged");
+    let (code, out, err) = causeway(&["experiment", "merge", shard_dirs[0].to_str().unwrap(), shard_dirs[1].to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    let key = |r: &serde_json::Value| format!("{}/{}/{}/{}", r["scene"], r["mode"], r["target"], r["run"]);
+    let mut a: Vec<String> = written.iter().map(key).collect();
+    let mut b: Vec<String> = rows(&merged).iter().map(key).collect();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b);
+    let _ = std::fs::remove_dir_all(&root);
+}
