@@ -66,6 +66,19 @@ pub struct Stats {
     pub oracle_cache_hits: usize,
     /// clingo's own statistics tree after the last solve call (`--stats` prints it).
     pub clingo: Option<serde_json::Value>,
+    /// One entry per length tried, in order: where a long incremental search spends its time.
+    pub horizons: Vec<HorizonStats>,
+}
+
+/// The cost of one length of the incremental search.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct HorizonStats {
+    pub length: u32,
+    /// Grounding the step that reaches this length (and the learned rules for it).
+    pub ground_s: f64,
+    pub solve_s: f64,
+    pub choices: u64,
+    pub conflicts: u64,
 }
 
 #[derive(Clone, Debug)]
@@ -359,7 +372,8 @@ fn search_program(
         }
         let g0 = Instant::now();
         ctl.ground(&parts)?;
-        run.stats.ground_s += g0.elapsed().as_secs_f64();
+        let ground_s = g0.elapsed().as_secs_f64();
+        run.stats.ground_s += ground_s;
         oracle_error(&oracle)?;
         let timed_out = deadline.is_some_and(|d| Instant::now() >= d);
         if t >= imin && !timed_out {
@@ -367,9 +381,18 @@ fn search_program(
             if let Some(l) = query_literal(&ctl, t)? {
                 ctl.assign_external(l, TruthValue::True)?;
             }
+            let before = (run.stats.ground_s, run.stats.solve_s, run.stats.choices, run.stats.conflicts);
             let (c, end) = solve_length(ctl, &decoder, t, deadline, opts.models, hook, &mut run, program, &oracle)?;
             ctl = c;
             read_stats(&ctl, &mut run.stats);
+            let s = &run.stats;
+            run.stats.horizons.push(HorizonStats {
+                length: t,
+                ground_s: ground_s + s.ground_s - before.0,
+                solve_s: s.solve_s - before.1,
+                choices: s.choices - before.2,
+                conflicts: s.conflicts - before.3,
+            });
             match end {
                 LengthEnd::Interrupted | LengthEnd::Stopped => return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle)),
                 LengthEnd::Enough => return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle)),

@@ -127,3 +127,19 @@ fn translation_with_incmode_runs_under_the_embedded_clingo() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `--stats` breaks the search down by length: one entry per length tried, whose times add
+/// up to the totals.
+#[test]
+fn stats_list_every_length_tried() {
+    let (code, out, err) = causeway(&["solve", "encodings/hanoi.cp", "--format", "json", "--stats"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let horizons = v["stats"]["horizons"].as_array().expect("stats.horizons");
+    let lengths: Vec<u64> = horizons.iter().map(|h| h["length"].as_u64().unwrap()).collect();
+    let tried: Vec<u64> = v["tried"].as_array().unwrap().iter().map(|t| t.as_u64().unwrap()).collect();
+    assert_eq!(lengths, tried);
+    let sum = |k: &str| horizons.iter().map(|h| h[k].as_f64().unwrap()).sum::<f64>();
+    assert!(sum("solve_s") <= v["stats"]["solve_s"].as_f64().unwrap() + 1e-9);
+    assert_eq!(sum("conflicts") as u64, v["stats"]["conflicts"].as_u64().unwrap());
+}

@@ -226,6 +226,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
             let mut v = answer_json(&query.label, &answer);
             if args.stats {
                 v["stats"]["clingo"] = answer.stats.clingo.clone().unwrap_or_default();
+                v["stats"]["horizons"] = json!(answer.stats.horizons);
             }
             println!("{v}");
         }
@@ -315,5 +316,9 @@ fn print_text(label: &str, a: &Answer, stats: bool) {
             "Time: total {:.3}s (translate {:.3}s, ground {:.3}s, solve {:.3}s)\nAtoms: {}  Rules: {}  Choices: {}  Conflicts: {}",
             s.total_s, s.translate_s, s.ground_s, s.solve_s, s.atoms, s.rules, s.choices, s.conflicts
         );
+        println!("length  ground (s)  solve (s)  choices  conflicts");
+        for h in &s.horizons {
+            println!("{:>6}  {:>10.3}  {:>9.3}  {:>7}  {:>9}", h.length, h.ground_s, h.solve_s, h.choices, h.conflicts);
+        }
     }
 }
