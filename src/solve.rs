@@ -3,18 +3,22 @@
 //!
 //! One `Control` lives for the whole query: each horizon grounds one more `step(t)` and
 //! `check(t)`, never the whole program again. Lengths are tried shortest first; exact
-//! `maxstep :: N` tries N only. The only clingo-facing module besides the planning modes.
+//! `maxstep :: N` tries N only. The only module that talks to clingo: the planning modes reach
+//! it through [`Search`] (per model) and [`Watcher`] (during search, as a propagator).
 
 use crate::cplus::desc::{ConstId, Description, MaxStep};
 use crate::cplus::translate::Program;
 use crate::oracle::{Oracle, Value};
 use clingo::{
-    ClingoError, Control, ControlCtx, ExternalError, FunctionHandler, GenericControl, Part, ShowType, SolveMode,
-    Symbol, SymbolType, TruthValue, defaults::Non,
+    ClauseType, ClingoError, ControlCtx, ExternalError, FunctionHandler, GenericControl, Part, PropagateControl, PropagateInit,
+    Propagator, PropagatorCheckMode, ShowType, SolveMode, SolverLiteral, Symbol, SymbolType, TruthValue, defaults::Non,
 };
 use std::cell::RefCell;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+use std::hash::Hash;
 use std::rc::Rc;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 #[derive(Clone, Debug)]
@@ -44,6 +48,9 @@ impl Outcome {
         }
     }
 }
+
+/// An action as [`History::actions`] renders it, with its transition (0-based).
+pub type Action = (String, u32);
 
 /// One model: the atoms true in each state and in each transition, rendered as CCalc does.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -93,6 +100,8 @@ pub struct Answer {
     pub exhausted: bool,
     /// Models a [`Search`] rejected.
     pub rejected: usize,
+    /// Nogoods a [`Watcher`] added during search.
+    pub nogoods: usize,
     /// `solve()` calls made on the Control.
     pub solver_calls: usize,
     pub stats: Stats,
@@ -213,24 +222,29 @@ pub fn to_value(s: Symbol) -> Option<Value> {
     }
 }
 
-/// What a control carries besides the program: @-functions, and an observer of the ground
-/// program (only `--dump-ground` has a real one).
-struct Ctx<O: clingo::GroundProgramObserver = Non> {
+/// What a control carries besides the program: @-functions, an observer of the ground program
+/// (only `--dump-ground` has a real one) and a propagator (only [`search_watched`] has one).
+/// Unused roles are [`Non`]; the observer and the propagator count only under
+/// `control_with_context`, which the crate never frees (B1), so the common paths register the
+/// @-functions alone.
+struct Ctx<O = Non, P = Non> {
     non: Non,
     observer: O,
+    propagator: P,
     functions: Handler,
 }
 
-impl<O: clingo::GroundProgramObserver> ControlCtx for Ctx<O> {
+impl<O: clingo::GroundProgramObserver, P: Propagator> ControlCtx for Ctx<O, P> {
     type L = Non;
-    type P = Non;
+    type P = P;
     type O = O;
     type F = Handler;
     fn logger(&mut self) -> (&mut Non, u32) {
         (&mut self.non, 0)
     }
-    fn propagator(&mut self) -> (&mut Non, bool) {
-        (&mut self.non, false)
+    /// Sequential: with `-t N` clingo would otherwise call `&mut self` from several threads (B8).
+    fn propagator(&mut self) -> (&mut P, bool) {
+        (&mut self.propagator, true)
     }
     fn observer(&mut self) -> (&mut O, bool) {
         (&mut self.observer, false)
@@ -239,8 +253,6 @@ impl<O: clingo::GroundProgramObserver> ControlCtx for Ctx<O> {
         &mut self.functions
     }
 }
-
-type Ctl = GenericControl<Ctx>;
 
 /// clingo 5.6 keeps the grounding callback context and the symbol table process-wide
 /// (clingo-rs.md §9): two controls in one process (test threads) must not ground at once.
@@ -253,7 +265,7 @@ pub enum Verdict {
     /// Drop it and add the clause "not all of these actions" for the rest of this solve call;
     /// actions are given as [`History::actions`] renders them, with their transition (an
     /// empty list drops the model only).
-    Reject(Vec<(String, u32)>),
+    Reject(Vec<Action>),
     /// Drop it, end this solve call, add the rules [`Search::learned`] returns and solve the
     /// same length again.
     Replan,
@@ -281,6 +293,33 @@ pub trait Search {
     fn rejects(&self) -> bool {
         false
     }
+}
+
+/// A judge of plans inside the solver (the level "during search" of Schüller et al.), run by a
+/// clingo propagator: it sees the actions true in the solver's assignment and names sets of them
+/// that must never all be true, which the solver learns from like from its own conflicts.
+///
+/// clingo calls it on its solving thread while the caller's thread waits for the solve call,
+/// never both at once.
+pub trait Watcher {
+    /// Judge the actions true in the solver's assignment, as [`History::actions`] renders them,
+    /// with their transition, ordered by transition; only Boolean actions (`o(a,true,t)`) are
+    /// watched. The assignment is total (see `Bridge::init_actions`), though clingo may still
+    /// reject it for reasons of its own; a watcher should read a partial one correctly too, so
+    /// that the check mode stays a choice of this module.
+    ///
+    /// Every nogood must consist of actions from `true_actions` (clingo 5.6 can stall on a clause
+    /// the assignment does not violate, clingo #364; others are not added) and must hold at
+    /// every length: it stays for the rest of the query.
+    fn check(&mut self, true_actions: &[Action]) -> Watch;
+}
+
+/// What a [`Watcher`] makes of an assignment.
+pub enum Watch {
+    /// These sets of actions must never all be true (none: fine so far).
+    Nogoods(Vec<Vec<Action>>),
+    /// End the whole search now (the watcher cannot go on); the answer is `Unknown`.
+    Stop,
 }
 
 /// Accept everything: the search behind [`solve`].
@@ -312,7 +351,19 @@ pub fn search(
     oracle: Option<Rc<RefCell<OracleCalls>>>,
     hook: &mut dyn Search,
 ) -> Result<Answer, SolveError> {
-    search_program(program, opts, oracle, hook, Some(desc))
+    search_program(program, opts, oracle, hook, Some(desc), None)
+}
+
+/// [`search`] with `watcher` judging the solver's assignments before they become models.
+pub fn search_watched(
+    desc: &Description,
+    program: &Program,
+    opts: &SolveOptions,
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    hook: &mut dyn Search,
+    watcher: &mut dyn Watcher,
+) -> Result<Answer, SolveError> {
+    search_program(program, opts, oracle, hook, Some(desc), Some(watcher))
 }
 
 /// Solve an incremental program: causeway's translation, or a hand-written encoding with the
@@ -325,7 +376,7 @@ pub fn solve_program(
     oracle: Option<Rc<RefCell<OracleCalls>>>,
     desc: Option<&Description>,
 ) -> Result<Answer, SolveError> {
-    search_program(program, opts, oracle, &mut AcceptAll, desc)
+    search_program(program, opts, oracle, &mut AcceptAll, desc, None)
 }
 
 fn search_program(
@@ -334,18 +385,47 @@ fn search_program(
     oracle: Option<Rc<RefCell<OracleCalls>>>,
     hook: &mut dyn Search,
     desc: Option<&Description>,
+    watcher: Option<&mut dyn Watcher>,
 ) -> Result<Answer, SolveError> {
     let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let start = Instant::now();
-    let deadline = opts.timeout.map(|d| start + d);
     // Enumerate everything and count accepted models here: clingo's own limit would count
     // rejected models too.
     let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), "0".to_string()];
     // Count histories, not answer sets: auxiliary atoms must never multiply models.
     args.push("--project=show".into());
     args.extend(opts.solver_args.iter().cloned());
-    let ctl: Control = clingo::control(args)?;
-    let mut ctl: Ctl = ctl.register_control_context(Ctx { non: Non, observer: Non, functions: Handler { oracle: oracle.clone(), seen: HashMap::new() } });
+    let functions = Handler { oracle: oracle.clone(), seen: HashMap::new() };
+    let decoder = Decoder::new(desc);
+    match watcher {
+        None => {
+            let ctl = clingo::control(args)?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
+            horizons(ctl, program, opts, oracle, hook, &decoder, start, None)
+        }
+        Some(watcher) => {
+            let watching = Arc::new(Watching::default());
+            let bridge = Bridge { watcher, actions: ActionLits::default(), watching: watching.clone() };
+            // A control with a propagator is never freed by the crate (B1, about 385 KB): one
+            // per query, and the experiment runs each query in its own process.
+            let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions })?;
+            horizons(ctl, program, opts, oracle, hook, &decoder, start, Some(watching))
+        }
+    }
+}
+
+/// The incremental horizon loop on a fresh control.
+#[allow(clippy::too_many_arguments)]
+fn horizons<C: ControlCtx>(
+    mut ctl: GenericControl<C>,
+    program: &Program,
+    opts: &SolveOptions,
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    hook: &mut dyn Search,
+    decoder: &Decoder,
+    start: Instant,
+    watching: Option<Arc<Watching>>,
+) -> Result<Answer, SolveError> {
+    let deadline = opts.timeout.map(|d| start + d);
     ctl.add("base", &[], &program.base)?;
     ctl.add("step", &[program.param.as_str()], &program.step)?;
     ctl.add("check", &[program.param.as_str()], &program.check)?;
@@ -354,8 +434,7 @@ fn search_program(
         MaxStep::Exact(n) => (n, Some(n)),
         MaxStep::Range(a, b) => (a, b),
     };
-    let decoder = Decoder::new(desc);
-    let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new() };
+    let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching };
     let mut t: u32 = 0;
     let mut last_sat: Option<u32> = None;
     loop {
@@ -382,7 +461,7 @@ fn search_program(
                 ctl.assign_external(l, TruthValue::True)?;
             }
             let before = (run.stats.ground_s, run.stats.solve_s, run.stats.choices, run.stats.conflicts);
-            let (c, end) = solve_length(ctl, &decoder, t, deadline, opts.models, hook, &mut run, program, &oracle)?;
+            let (c, end) = solve_length(ctl, decoder, t, deadline, opts.models, hook, &mut run, program, &oracle)?;
             ctl = c;
             read_stats(&ctl, &mut run.stats);
             let s = &run.stats;
@@ -434,10 +513,17 @@ struct Run {
     solver_calls: usize,
     /// Names of the learned parts, each with the step parameter.
     learned: Vec<String>,
+    /// What the watcher's propagator reports, if there is one.
+    watching: Option<Arc<Watching>>,
 }
 
 impl Run {
-    fn finish(self, ctl: &Ctl, outcome: Outcome, maxstep: Option<u32>, exhausted: bool, start: Instant, oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Answer {
+    /// Did the watcher end the search?
+    fn watcher_stopped(&self) -> bool {
+        self.watching.as_ref().is_some_and(|w| w.stopped.load(Ordering::Relaxed))
+    }
+
+    fn finish<C: ControlCtx>(self, ctl: &GenericControl<C>, outcome: Outcome, maxstep: Option<u32>, exhausted: bool, start: Instant, oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Answer {
         let mut stats = self.stats;
         // The whole tree once, at the end: reading it after every length costs more than
         // solving the short ones.
@@ -451,7 +537,8 @@ impl Run {
             stats.oracle_cache_hits = o.hits;
         }
         let maxstep = if outcome == Outcome::Satisfiable { maxstep } else { None };
-        Answer { outcome, maxstep, tried: self.tried, models: self.models, exhausted, rejected: self.rejected, solver_calls: self.solver_calls, stats }
+        let nogoods = self.watching.as_ref().map_or(0, |w| w.nogoods.load(Ordering::Relaxed));
+        Answer { outcome, maxstep, tried: self.tried, models: self.models, exhausted, rejected: self.rejected, nogoods, solver_calls: self.solver_calls, stats }
     }
 }
 
@@ -466,8 +553,8 @@ enum LengthEnd {
 
 /// Solve one length, as often as the hook asks to replan, adding its learned rules.
 #[allow(clippy::too_many_arguments)]
-fn solve_length(
-    mut ctl: Ctl,
+fn solve_length<C: ControlCtx>(
+    mut ctl: GenericControl<C>,
     decoder: &Decoder,
     horizon: u32,
     deadline: Option<Instant>,
@@ -476,7 +563,7 @@ fn solve_length(
     run: &mut Run,
     program: &Program,
     oracle: &Option<Rc<RefCell<OracleCalls>>>,
-) -> Result<(Ctl, LengthEnd), SolveError> {
+) -> Result<(GenericControl<C>, LengthEnd), SolveError> {
     let mut sat = false;
     loop {
         let s0 = Instant::now();
@@ -510,7 +597,7 @@ fn solve_length(
     }
 }
 
-fn query_literal(ctl: &Ctl, t: u32) -> Result<Option<clingo::SolverLiteral>, ClingoError> {
+fn query_literal<C: ControlCtx>(ctl: &GenericControl<C>, t: u32) -> Result<Option<SolverLiteral>, ClingoError> {
     let q = Symbol::create_function("query", &[Symbol::create_number(t as i32)], true)?;
     let sig = clingo::Signature::new("query", 1, true)?;
     for a in ctl.symbolic_atoms()?.iter_with_signature(sig)? {
@@ -521,16 +608,16 @@ fn query_literal(ctl: &Ctl, t: u32) -> Result<Option<clingo::SolverLiteral>, Cli
     Ok(None)
 }
 
-/// Program literals of the actions that occur, `o(a,true,t)`, by rendering and transition:
-/// the atoms a rejection's clause may name.
-fn action_literals(ctl: &Ctl) -> Result<HashMap<(String, u32), clingo::SolverLiteral>, ClingoError> {
+/// The actions that occur, `o(a,true,t)`, by rendering and transition, with their program
+/// literals: the atoms a rejection's clause or a watcher's nogood may name.
+fn action_atoms(atoms: &clingo::SymbolicAtoms) -> Result<Vec<(Action, SolverLiteral)>, ClingoError> {
     let sig = clingo::Signature::new("o", 3, true)?;
-    let mut out = HashMap::new();
-    for a in ctl.symbolic_atoms()?.iter_with_signature(sig)? {
+    let mut out = Vec::new();
+    for a in atoms.iter_with_signature(sig)? {
         let s = a.symbol()?;
         if let [c, v, t] = s.arguments()?.as_slice() {
             if v.to_string() == "true" {
-                out.insert((c.to_string(), t.number()? as u32), a.literal()?);
+                out.push(((c.to_string(), t.number()? as u32), a.literal()?));
             }
         }
     }
@@ -559,8 +646,8 @@ enum EnumEnd {
     Stopped,
 }
 
-fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant>, wanted: usize, hook: &mut dyn Search, run: &mut Run) -> Result<(Ctl, EnumEnd), ClingoError> {
-    let lits = if hook.rejects() { action_literals(&ctl)? } else { HashMap::new() };
+fn enumerate<C: ControlCtx>(ctl: GenericControl<C>, decoder: &Decoder, horizon: u32, deadline: Option<Instant>, wanted: usize, hook: &mut dyn Search, run: &mut Run) -> Result<(GenericControl<C>, EnumEnd), ClingoError> {
+    let lits: HashMap<Action, SolverLiteral> = if hook.rejects() { action_atoms(ctl.symbolic_atoms()?)?.into_iter().collect() } else { HashMap::new() };
     let mut h = ctl.solve(SolveMode::ASYNC | SolveMode::YIELD, &[])?;
     let mut sat = false;
     let end = loop {
@@ -578,7 +665,7 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
             h.cancel()?;
             break EnumEnd::Interrupted;
         }
-        let Some(m) = h.model()? else { break EnumEnd::Exhausted { sat } };
+        let Some(m) = h.model()? else { break if run.watcher_stopped() { EnumEnd::Stopped } else { EnumEnd::Exhausted { sat } } };
         sat = true;
         let history = decoder.history(&m.symbols(ShowType::SHOWN)?, horizon);
         match hook.on_model(&history, horizon) {
@@ -592,7 +679,7 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
             Verdict::Reject(atoms) => {
                 run.rejected += 1;
                 // A nogood over atoms that are not all action atoms cannot be stated here.
-                let clause: Option<Vec<clingo::SolverLiteral>> = atoms.iter().map(|a| lits.get(a).map(|l| l.negate())).collect();
+                let clause: Option<Vec<SolverLiteral>> = atoms.iter().map(|a| lits.get(a).map(|l| l.negate())).collect();
                 if let (Some(clause), Some(sc)) = (clause.filter(|c| !c.is_empty()), solve_control(m)) {
                     sc.add_clause(&clause)?;
                 }
@@ -614,7 +701,130 @@ fn enumerate(ctl: Ctl, decoder: &Decoder, horizon: u32, deadline: Option<Instant
     Ok((ctl, end))
 }
 
-fn read_stats(ctl: &Ctl, stats: &mut Stats) {
+/// What a watcher's propagator reports back: the crate gives no way back to a control's
+/// context, and the propagator runs on clingo's solving thread.
+#[derive(Default)]
+struct Watching {
+    /// The watcher asked to stop.
+    stopped: AtomicBool,
+    /// Nogoods added as clauses.
+    nogoods: AtomicUsize,
+}
+
+/// The actions of one solve call with their solver literals, ordered by transition.
+/// Generic over the literal so that it can be tested without clingo.
+struct ActionLits<L> {
+    atoms: Vec<(Action, L)>,
+    index: HashMap<Action, L>,
+}
+
+impl<L> Default for ActionLits<L> {
+    fn default() -> Self {
+        ActionLits { atoms: Vec::new(), index: HashMap::new() }
+    }
+}
+
+impl<L: Copy + Eq + Hash> ActionLits<L> {
+    fn new(mut atoms: Vec<(Action, L)>) -> Self {
+        atoms.sort_by(|a, b| (a.0.1, &a.0.0).cmp(&(b.0.1, &b.0.0)));
+        let index = atoms.iter().cloned().collect();
+        ActionLits { atoms, index }
+    }
+
+    /// The distinct literals: several atoms may share one solver literal.
+    fn literals(&self) -> Vec<L> {
+        let mut seen = HashSet::new();
+        self.atoms.iter().map(|(_, l)| *l).filter(|l| seen.insert(*l)).collect()
+    }
+
+    /// The actions whose literal is true, ordered by transition.
+    fn true_actions<E>(&self, mut is_true: impl FnMut(L) -> Result<bool, E>) -> Result<Vec<Action>, E> {
+        let mut out = Vec::new();
+        for (a, l) in &self.atoms {
+            if is_true(*l)? {
+                out.push(a.clone());
+            }
+        }
+        Ok(out)
+    }
+
+    /// The clause forbidding `nogood` (its negated literals), if every action of it is known
+    /// and true: only a clause the assignment violates is added.
+    fn clause<E>(&self, nogood: &[Action], mut is_true: impl FnMut(L) -> Result<bool, E>, negate: impl Fn(L) -> L) -> Result<Option<Vec<L>>, E> {
+        let mut out = Vec::with_capacity(nogood.len());
+        for a in nogood {
+            match self.index.get(a) {
+                Some(&l) if is_true(l)? => out.push(negate(l)),
+                _ => return Ok(None),
+            }
+        }
+        Ok((!out.is_empty()).then_some(out))
+    }
+}
+
+/// The propagator that runs a [`Watcher`].
+struct Bridge<'w> {
+    watcher: &'w mut dyn Watcher,
+    /// Re-read before every solve call: each horizon grounds more actions.
+    actions: ActionLits<SolverLiteral>,
+    watching: Arc<Watching>,
+}
+
+impl Bridge<'_> {
+    fn init_actions(&mut self, init: &mut PropagateInit) -> Result<(), ClingoError> {
+        let mut atoms = action_atoms(init.symbolic_atoms()?)?;
+        for (_, l) in &mut atoms {
+            *l = init.solver_literal(*l)?;
+        }
+        self.actions = ActionLits::new(atoms);
+        // Frozen, so that preprocessing never removes a variable a nogood names. No watches:
+        // `check` runs on total assignments without them.
+        for l in self.actions.literals() {
+            init.freeze_literal(&l)?;
+        }
+        // On total assignments, before clingo reports them. Checking at every propagation
+        // fixpoint instead was as fast on the paper's instances but 4x slower on a cluttered
+        // scene (generated, 10 objects, 50 plans: 59 000 nogoods against 7 200): it forbids
+        // many prefixes that the goal would rule out anyway.
+        init.set_check_mode(PropagatorCheckMode::Total);
+        Ok(())
+    }
+
+    /// Judge the assignment; `Ok(true)` also when a clause ends the propagation (the solver
+    /// backtracks), `Err` only when clingo fails.
+    fn judge(&mut self, ctl: &mut PropagateControl) -> Result<bool, ClingoError> {
+        let a = ctl.assignment()?;
+        let true_actions = self.actions.true_actions(|l| a.is_true(l))?;
+        let clauses: Vec<Vec<SolverLiteral>> = match self.watcher.check(&true_actions) {
+            Watch::Stop => {
+                self.watching.stopped.store(true, Ordering::Relaxed);
+                // The empty clause, volatile: a conflict that ends this solve call and no other.
+                ctl.add_clause(&[], ClauseType::Volatile)?;
+                return Ok(true);
+            }
+            Watch::Nogoods(ns) => ns.iter().map(|n| self.actions.clause(n, |l| a.is_true(l), SolverLiteral::negate)).filter_map(Result::transpose).collect::<Result<_, _>>()?,
+        };
+        for c in clauses {
+            // Static: a nogood holds at every length, so it stays for the later solve calls.
+            self.watching.nogoods.fetch_add(1, Ordering::Relaxed);
+            if !ctl.add_clause(&c, ClauseType::Static)? || !ctl.propagate()? {
+                return Ok(true);
+            }
+        }
+        Ok(true)
+    }
+}
+
+impl Propagator for Bridge<'_> {
+    fn init(&mut self, init: &mut PropagateInit) -> bool {
+        self.init_actions(init).is_ok()
+    }
+    fn check(&mut self, ctl: &mut PropagateControl) -> bool {
+        self.judge(ctl).unwrap_or(false)
+    }
+}
+
+fn read_stats<C: ControlCtx>(ctl: &GenericControl<C>, stats: &mut Stats) {
     let Ok(s) = ctl.statistics() else { return };
     let Ok(root) = s.root() else { return };
     let get = |path: &str| s.map_at(root, path).and_then(|k| s.value_get(k)).unwrap_or(0.0) as u64;
@@ -710,7 +920,7 @@ impl Decoder {
 pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
     let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let obs = Rc::new(RefCell::new(Observed::default()));
-    let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), functions: Handler { oracle: None, seen: HashMap::new() } };
+    let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions: Handler { oracle: None, seen: HashMap::new() } };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
     let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
     ctl.add("base", &[], &program.base)?;
@@ -755,11 +965,11 @@ struct Observed {
 struct Recorder(Rc<RefCell<Observed>>);
 
 fn atom_id(a: &clingo::Atom) -> u32 {
-    clingo::SolverLiteral::from(*a).get_integer() as u32
+    SolverLiteral::from(*a).get_integer() as u32
 }
 
 impl clingo::GroundProgramObserver for Recorder {
-    fn rule(&mut self, choice: bool, head: &[clingo::Atom], body: &[clingo::SolverLiteral]) -> bool {
+    fn rule(&mut self, choice: bool, head: &[clingo::Atom], body: &[SolverLiteral]) -> bool {
         let head = head.iter().map(atom_id).collect();
         self.0.borrow_mut().rules.push((choice, head, body.iter().map(|l| l.get_integer()).collect()));
         true
@@ -815,4 +1025,30 @@ pub fn clingo_app(args: &[String]) -> i32 {
 pub fn clingo_version() -> String {
     let (major, minor, revision) = clingo::version();
     format!("{major}.{minor}.{revision}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Action, ActionLits};
+
+    fn act(a: &str, t: u32) -> Action {
+        (a.to_string(), t)
+    }
+
+    #[test]
+    fn actions_map_to_literals_and_nogoods_to_violated_clauses() {
+        // Two atoms share literal 7 (clingo maps equivalent atoms to one solver literal).
+        let lits = ActionLits::new(vec![(act("b", 1), 5), (act("a", 0), 3), (act("c", 1), 7), (act("d", 2), 7)]);
+        assert_eq!(lits.literals(), vec![3, 5, 7]);
+        let assigned = [3, 7];
+        let is_true = |l: i32| Ok::<bool, ()>(assigned.contains(&l));
+        assert_eq!(lits.true_actions(is_true), Ok(vec![act("a", 0), act("c", 1), act("d", 2)]));
+        let neg = |l: i32| -l;
+        assert_eq!(lits.clause(&[act("a", 0), act("c", 1)], is_true, neg), Ok(Some(vec![-3, -7])));
+        // Not violated (b is not true), unknown, or empty: no clause.
+        for nogood in [vec![act("a", 0), act("b", 1)], vec![act("x", 0)], vec![]] {
+            assert_eq!(lits.clause(&nogood, is_true, neg), Ok(None), "{nogood:?}");
+        }
+        assert_eq!(lits.true_actions(|_| Err::<bool, &str>("clingo failed")), Err("clingo failed"));
+    }
 }

@@ -256,6 +256,7 @@ fn watchdog(limit: Duration, start: Instant, label: String, format: Format) {
             exhausted: false,
             stats: crate::solve::Stats { total_s: start.elapsed().as_secs_f64(), ..Default::default() },
             rejected: 0,
+            nogoods: 0,
             solver_calls: 0,
         };
         match format {
