@@ -7,7 +7,11 @@ use causeway::planning::run::{PlanReport, PlanRequest, plan};
 use std::path::PathBuf;
 
 fn run(scene: &str, mode: Mode, plans: usize) -> PlanReport {
-    let req = PlanRequest { scene: PathBuf::from(format!("scenes/{scene}.toml")), mode, plans, maxstep: MaxStep::Range(0, Some(8)), timeout: None, seed: 1, domain: None };
+    run_upto(scene, mode, plans, 8)
+}
+
+fn run_upto(scene: &str, mode: Mode, plans: usize, maxstep: u32) -> PlanReport {
+    let req = PlanRequest { scene: PathBuf::from(format!("scenes/{scene}.toml")), mode, plans, maxstep: MaxStep::Range(0, Some(maxstep)), timeout: None, seed: 1, domain: None };
     plan(&req).unwrap_or_else(|e| panic!("{scene} {mode}: {e}"))
 }
 
@@ -25,6 +29,10 @@ const CASES: &[(&str, Mode, usize, usize, Option<bool>, Option<usize>)] = &[
     ("instance3", Mode::Repl, 20, 20, None, None),
     ("instance1", Mode::Filt, 30, 30, Some(false), None),
     ("instance1", Mode::None, 30, 0, None, Some(0)),
+    ("instance1", Mode::Check, 1, 1, Some(true), None),
+    ("instance1", Mode::Check, 30, 30, Some(true), None),
+    ("instance2", Mode::Check, 1, 1, Some(true), Some(0)),
+    ("instance3", Mode::Check, 20, 20, Some(true), None),
 ];
 
 #[test]
@@ -54,6 +62,45 @@ fn repl_needs_fewer_candidates_than_filt_and_never_more_perception() {
     assert!(f.infeasible > r.infeasible, "FILT {} vs REPL {}", f.infeasible, r.infeasible);
     assert!(f.perception_queries >= r.perception_queries);
     assert!(r.nogoods > 0 && r.solver_calls > f.solver_calls);
+}
+
+#[test]
+fn check_finds_the_shortest_plans_of_filt_and_repl_with_no_more_perception() {
+    for scene in ["instance1", "instance2", "instance3"] {
+        for k in [1, 100] {
+            let (f, r, c) = (run(scene, Mode::Filt, k), run(scene, Mode::Repl, k), run(scene, Mode::Check, k));
+            let what = format!("{scene} K={k}");
+            // K=1: the shortest length; K=100: the last length the plans reach.
+            assert_eq!(c.plan_length, f.plan_length, "{what}: plan length of FILT");
+            assert_eq!(c.plan_length, r.plan_length, "{what}: plan length of REPL");
+            assert_eq!((c.feasible, c.infeasible), (k, 0), "{what}");
+            assert!(c.plans.iter().all(|p| p.valid), "{what}: a plan of CHECK fails validation");
+            let distinct: std::collections::HashSet<_> = c.plans.iter().map(|p| &p.actions).collect();
+            assert_eq!(distinct.len(), k, "{what}: plans repeat");
+            // One solve call per length, as FILT: forbidding inside the solver never replans.
+            assert_eq!(c.solver_calls, f.solver_calls, "{what}: solver calls");
+            if scene == "instance3" {
+                assert!(c.perception_queries <= f.perception_queries, "{what}: CHECK {} > FILT {} perception queries", c.perception_queries, f.perception_queries);
+            }
+        }
+    }
+}
+
+/// Wanting every plan up to a length (the first lengths with plans: 1–2, 1–2 and 4), CHECK
+/// returns exactly FILT's feasible plans, without an infeasible candidate: its nogoods, kept
+/// from one length to the next, forbid nothing feasible.
+#[test]
+fn check_returns_exactly_the_feasible_plans_of_filt() {
+    for (scene, upto, count) in [("instance1", 2, 96), ("instance2", 2, 517), ("instance3", 4, 22)] {
+        let (f, c) = (run_upto(scene, Mode::Filt, 100_000, upto), run_upto(scene, Mode::Check, 100_000, upto));
+        let feasible = |r: &PlanReport| r.plans.iter().filter(|p| p.feasible).map(|p| p.actions.clone()).collect::<std::collections::BTreeSet<_>>();
+        let (fs, cs) = (feasible(&f), feasible(&c));
+        let (missing, extra): (Vec<_>, Vec<_>) = (fs.difference(&cs).take(3).collect(), cs.difference(&fs).take(3).collect());
+        assert!(missing.is_empty() && extra.is_empty(), "{scene}: CHECK misses {missing:?}… and adds {extra:?}…");
+        assert_eq!((c.feasible, c.infeasible, f.feasible), (count, 0, count), "{scene}");
+        assert!(f.infeasible == 0 || c.nogoods > 0, "{scene}: FILT rejected {} plans, CHECK added no nogood", f.infeasible);
+        assert!(c.plans.iter().all(|p| p.valid), "{scene}");
+    }
 }
 
 #[test]

@@ -43,7 +43,7 @@ enum Command {
     Render(render::RenderArgs),
     /// Run domains against their expected answers (expected.json or `% expect` comments).
     Test(test::TestArgs),
-    /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl).
+    /// Plan a scene in one integration mode (none, pre, pre-lazy, filt, repl, check).
     Plan(plan::PlanArgs),
     /// Run the paper's experiment grid (or --scaling), print Table 1 and the checks, draw figures.
     Experiment(experiment::ExperimentArgs),

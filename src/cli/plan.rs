@@ -19,7 +19,7 @@ pub enum Format {
 pub struct PlanArgs {
     /// Scene file (`scenes/*.toml`).
     pub scene: PathBuf,
-    /// none, pre, pre-lazy, filt or repl.
+    /// none, pre, pre-lazy, filt, repl or check.
     #[arg(long, default_value = "pre")]
     pub mode: String,
     /// Feasible plans wanted.

@@ -8,14 +8,17 @@
 //!   infeasible ones with a clause and continue the same enumeration.
 //! - `repl`: as `filt`, but each failure is generalised into nogoods (`nogood`) that are added
 //!   as a program part, and the planner replans.
+//! - `check`: beyond the paper, the level "during search" of Schüller et al.: as `filt`, but a
+//!   propagator replays each plan inside the solver, before it becomes a model, and adds the
+//!   moves up to the first infeasible one as a nogood, so no plan with that prefix is built.
 
-use super::plan::{Plan, State};
+use super::plan::{Move, Plan, State};
 use super::problem::Problem;
 use super::nogood::generalise;
-use super::replay::{Ask, replay};
+use super::replay::{Ask, replay, step};
 use crate::oracle::{Oracle, OracleError, Value};
 use crate::perception::Perception;
-use crate::solve::{History, OracleCalls, Search, Verdict};
+use crate::solve::{Action, History, OracleCalls, Search, Verdict, Watch, Watcher};
 use std::cell::RefCell;
 use std::rc::Rc;
 use std::str::FromStr;
@@ -27,10 +30,11 @@ pub enum Mode {
     PreLazy,
     Filt,
     Repl,
+    Check,
 }
 
 impl Mode {
-    pub const ALL: [Mode; 5] = [Mode::None, Mode::Pre, Mode::PreLazy, Mode::Filt, Mode::Repl];
+    pub const ALL: [Mode; 6] = [Mode::None, Mode::Pre, Mode::PreLazy, Mode::Filt, Mode::Repl, Mode::Check];
 
     pub fn as_str(self) -> &'static str {
         match self {
@@ -39,6 +43,7 @@ impl Mode {
             Mode::PreLazy => "pre-lazy",
             Mode::Filt => "filt",
             Mode::Repl => "repl",
+            Mode::Check => "check",
         }
     }
 
@@ -92,7 +97,9 @@ pub struct Judged {
     pub feasible: bool,
 }
 
-/// The per-model hook of `filt` and `repl`: replay each plan against perception.
+/// The per-model hook of `filt`, `repl` and `check`: replay each plan against perception. In
+/// `check` the propagator has already forbidden every infeasible plan, so this replay only
+/// confirms it (a plan it rejects is reported infeasible, as in `filt`).
 pub struct Checker {
     pub mode: Mode,
     pub initial: State,
@@ -138,7 +145,7 @@ impl Search for Checker {
             }
         };
         let feasible = violation.is_none();
-        let actions: Vec<(String, u32)> = plan.moves.iter().enumerate().map(|(k, m)| (m.to_string(), k as u32)).collect();
+        let actions: Vec<Action> = plan.moves.iter().enumerate().map(|(k, m)| (m.to_string(), k as u32)).collect();
         self.judged.push(Judged { plan, feasible });
         match (violation, self.mode) {
             (None, Mode::Repl) => {
@@ -149,7 +156,7 @@ impl Search for Checker {
                 Verdict::Accept
             }
             (None, _) => Verdict::Accept,
-            (Some(_), Mode::Filt) => Verdict::Reject(actions),
+            (Some(_), Mode::Filt | Mode::Check) => Verdict::Reject(actions),
             (Some(v), _) => match generalise(&v, ask, "t") {
                 Ok(ng) if !ng.is_empty() => {
                     self.nogoods += ng.len();
@@ -184,6 +191,61 @@ impl Search for Checker {
     fn rejects(&self) -> bool {
         self.mode == Mode::Filt
     }
+}
+
+/// The propagator side of `check`: replays the moves true in the solver's assignment, step by
+/// step from the initial state, as far as they form a plan prefix (in a total assignment, the
+/// whole plan), and forbids the prefix up to its first infeasible move. Asks through the same
+/// cached oracle as the replays of `filt` and `repl`, so the counters compare.
+///
+/// The prefix nogood holds in every model of every length: in `manipulation.cp` every action
+/// is a move, exactly one happens at each step (noconcurrency and the `always` law), and the
+/// initial state is fixed, so the moves of steps 0..k determine the state they act on.
+pub struct PrefixCheck {
+    initial: State,
+    calls: Rc<RefCell<OracleCalls>>,
+    /// The first failure of the oracle or of reading a move.
+    pub error: Option<String>,
+}
+
+impl PrefixCheck {
+    pub fn new(initial: State, calls: Rc<RefCell<OracleCalls>>) -> PrefixCheck {
+        PrefixCheck { initial, calls, error: None }
+    }
+}
+
+impl Watcher for PrefixCheck {
+    fn check(&mut self, true_actions: &[Action]) -> Watch {
+        let prefix = prefix(true_actions);
+        let mut state = self.initial.clone();
+        let mut ask = asker(&self.calls);
+        let ask: &mut Ask = &mut ask;
+        for (k, (action, _)) in prefix.iter().enumerate() {
+            let m = match Move::parse(action) {
+                Ok(m) => m,
+                Err(e) => {
+                    self.error = Some(e);
+                    return Watch::Stop;
+                }
+            };
+            match step(&mut state, k, &m, ask) {
+                Ok(None) => {}
+                Ok(Some(_)) => return Watch::Nogoods(vec![prefix[..=k].to_vec()]),
+                Err(e) => {
+                    self.error = Some(format!("perception failure: {e}"));
+                    return Watch::Stop;
+                }
+            }
+        }
+        Watch::Nogoods(Vec::new())
+    }
+}
+
+/// The leading actions of steps 0, 1, 2, … of `actions` (ordered by step), while each step has
+/// exactly one: the moves that determine the states so far.
+fn prefix(actions: &[Action]) -> &[Action] {
+    let n = (0..actions.len()).take_while(|&i| actions[i].1 == i as u32 && actions.get(i + 1).is_none_or(|next| next.1 != i as u32)).count();
+    &actions[..n]
 }
 
 /// The hook of `none`, `pre` and `pre-lazy`: every model is a plan.
@@ -225,4 +287,67 @@ fn rename_param(rules: &str, param: &str) -> String {
 /// The problem a mode plans on, as C+ text.
 pub fn problem_text(problem: &Problem, source: &str, mode: Mode) -> String {
     problem.to_cplus(source, mode.grounds_externals())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planning::plan::Loc;
+    use crate::perception::Orientation;
+
+    #[test]
+    fn a_prefix_is_one_move_per_step_from_step_0_on() {
+        let acts = |v: &[(&str, u32)]| v.iter().map(|(a, t)| (a.to_string(), *t)).collect::<Vec<_>>();
+        let cases: [(&[(&str, u32)], usize); 5] = [
+            (&[("a", 0), ("b", 1), ("c", 2)], 3),
+            (&[("a", 0), ("c", 2)], 1), // step 1 not set yet
+            (&[("b", 1), ("c", 2)], 0),
+            (&[("a", 0), ("b", 1), ("x", 1), ("c", 2)], 1), // two moves at step 1: undetermined
+            (&[], 0),
+        ];
+        for (given, n) in cases {
+            let given = acts(given);
+            assert_eq!(prefix(&given), &given[..n], "{given:?}");
+        }
+    }
+
+    /// b standing in loc_2x0 blocks placing a in loc_2x1; nothing else is blocked or unstable.
+    struct Blocks {
+        fail: bool,
+    }
+
+    impl Oracle for Blocks {
+        fn predicates(&self) -> Vec<(String, usize)> {
+            vec![("unstackable_ext".into(), 4), ("reach_blocked_ext".into(), 6)]
+        }
+        fn holds(&mut self, name: &str, args: &[Value]) -> Result<bool, OracleError> {
+            if self.fail {
+                return Err(OracleError("no such object".into()));
+            }
+            let a: Vec<String> = args.iter().map(|v| v.to_string()).collect();
+            Ok(name == "reach_blocked_ext" && a[0] == "b" && a[1] == "loc_2x0" && a[3] == "a" && a[4] == "loc_2x1")
+        }
+    }
+
+    fn check(fail: bool, moves: &[&str]) -> (Watch, Option<String>) {
+        let mut initial = State::default();
+        initial.objects.insert("a".into(), (Loc::Cell("loc_0x0".parse().unwrap()), Orientation::Vert));
+        initial.objects.insert("b".into(), (Loc::Cell("loc_1x0".parse().unwrap()), Orientation::Vert));
+        let calls = Rc::new(RefCell::new(OracleCalls::new(Box::new(Blocks { fail }))));
+        let mut w = PrefixCheck::new(initial, calls);
+        let actions: Vec<Action> = moves.iter().enumerate().map(|(k, m)| (m.to_string(), k as u32)).collect();
+        (w.check(&actions), w.error)
+    }
+
+    #[test]
+    fn the_nogood_is_the_prefix_up_to_the_first_infeasible_move() {
+        let plan = ["move(b,loc_2x0,vert)", "move(a,loc_2x1,vert)", "move(b,loc_4x0,vert)"];
+        let (Watch::Nogoods(ns), None) = check(false, &plan) else { panic!("expected nogoods") };
+        assert_eq!(ns, vec![vec![(plan[0].to_string(), 0), (plan[1].to_string(), 1)]]);
+        // Placing a first is fine: b is not in front of loc_2x1 yet.
+        let (Watch::Nogoods(ns), None) = check(false, &[plan[1], plan[0]]) else { panic!("expected nogoods") };
+        assert!(ns.is_empty(), "{ns:?}");
+        let (Watch::Stop, Some(e)) = check(true, &plan) else { panic!("a failed question must stop the search") };
+        assert!(e.starts_with("perception failure: ") && e.contains("no such object"), "{e}");
+    }
 }

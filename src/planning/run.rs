@@ -2,7 +2,7 @@
 //! problem, plan in the chosen mode, validate every plan on the true geometry, and report the
 //! counts and times the experiments compare.
 
-use super::modes::{Checker, Collect, Judged, Mode, SharedPerception};
+use super::modes::{Checker, Collect, Judged, Mode, PrefixCheck, SharedPerception};
 use super::plan::Plan;
 use super::problem::Problem;
 use super::validate::Validator;
@@ -12,7 +12,7 @@ use crate::cplus::read::read_description;
 use crate::cplus::translate::{Encoding, translate};
 use crate::oracle::Oracle;
 use crate::perception::{Perception, Scene, session};
-use crate::solve::{OracleCalls, Outcome, Search, SolveOptions, search};
+use crate::solve::{OracleCalls, Outcome, Search, SolveOptions, search, search_watched};
 use serde::Serialize;
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
@@ -68,6 +68,7 @@ pub struct PlanReport {
     pub cache_hits: usize,
     pub oracle_calls: usize,
     pub solver_calls: usize,
+    /// REPL's learned constraints, or the clauses CHECK's propagator added.
     pub nogoods: usize,
     pub timed_out: bool,
     /// Length of the last plans found.
@@ -139,13 +140,20 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
             let judged = a.models.iter().map(|h| Ok(Judged { plan: Plan::from_actions(&h.actions)?, feasible: true })).collect::<Result<Vec<_>, String>>()?;
             (a, judged, 0)
         }
-        Mode::Filt | Mode::Repl => {
+        Mode::Filt | Mode::Repl | Mode::Check => {
             let mut hook = Checker::new(req.mode, problem.initial.clone(), calls.clone(), req.plans);
-            let a = search(&desc, &program, &opts, None, &mut hook).map_err(|e| e.to_string())?;
-            if let Some(e) = hook.error {
+            let mut watcher = (req.mode == Mode::Check).then(|| PrefixCheck::new(problem.initial.clone(), calls.clone()));
+            let a = match &mut watcher {
+                Some(w) => search_watched(&desc, &program, &opts, None, &mut hook, w),
+                None => search(&desc, &program, &opts, None, &mut hook),
+            }
+            .map_err(|e| e.to_string())?;
+            if let Some(e) = hook.error.or(watcher.and_then(|w| w.error)) {
                 return Err(format!("{}: {e}", req.scene.display()));
             }
-            (a, hook.judged, hook.nogoods)
+            // REPL's nogoods are learned rules, CHECK's the clauses its propagator added.
+            let nogoods = hook.nogoods + a.nogoods;
+            (a, hook.judged, nogoods)
         }
     };
 
