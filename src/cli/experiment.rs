@@ -34,7 +34,8 @@ pub struct GridArgs {
     /// Scene files (default: the paper's three instances).
     #[arg(long, value_delimiter = ',', default_values = ["scenes/instance1.toml", "scenes/instance2.toml", "scenes/instance3.toml"])]
     pub scenes: Vec<PathBuf>,
-    /// Modes, in the paper's order by default.
+    /// Modes (none, pre, pre-lazy, filt, repl, check); by default the paper's four, in its
+    /// order. `check` is opt-in: with it the default grid takes over a minute on 2 cores.
     #[arg(long, value_delimiter = ',', default_values = ["none", "filt", "pre", "repl"])]
     pub modes: Vec<String>,
     /// Feasible plans wanted, one table per value.

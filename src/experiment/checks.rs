@@ -40,12 +40,8 @@ pub fn check(rows: &[Value], cells: &Cells) -> Vec<Check> {
         claim: "every plan a mode calls feasible validates on the true geometry",
         verdict: if !judged { Verdict::Skip } else if unsound.is_empty() { Verdict::Pass } else { Verdict::Fail(format!("invalid plans in {}", unsound.join(", "))) },
     });
-    let pre: Vec<Result<(), String>> = rows
-        .iter()
-        .filter(|r| r["mode"] == "pre" && r["status"] != "error")
-        .map(|r| if r["infeasible"].as_u64() == Some(0) { Ok(()) } else { Err(format!("{} K={} run {}: {} infeasible", r["scene"], r["target"], r["run"], r["infeasible"])) })
-        .collect();
-    out.push(Check { claim: "PRE reports no infeasible plans", verdict: verdict(pre) });
+    out.push(Check { claim: "PRE reports no infeasible plans", verdict: verdict(no_infeasible(rows, "pre")) });
+    out.push(Check { claim: "CHECK (beyond the paper) reports no infeasible plans: its propagator forbids them", verdict: verdict(no_infeasible(rows, "check")) });
 
     let mut ev = Vec::new();
     for ((t, scene, mode), filt) in cells.iter().filter(|(k, _)| k.2 == "filt") {
@@ -89,6 +85,14 @@ pub fn check(rows: &[Value], cells: &Cells) -> Vec<Check> {
     out
 }
 
+/// Evidence that no run of `mode` reported an infeasible plan.
+fn no_infeasible(rows: &[Value], mode: &str) -> Vec<Result<(), String>> {
+    rows.iter()
+        .filter(|r| r["mode"] == mode && r["status"] != "error")
+        .map(|r| if r["infeasible"].as_u64() == Some(0) { Ok(()) } else { Err(format!("{} K={} run {}: {} infeasible", r["scene"], r["target"], r["run"], r["infeasible"])) })
+        .collect()
+}
+
 pub fn render(checks: &[Check]) -> String {
     let mut s = String::from("Checks of the paper's claims:\n");
     for c in checks {
@@ -114,12 +118,12 @@ mod tests {
 
     #[test]
     fn a_claim_fails_when_the_rows_contradict_it() {
-        let good = vec![row("instance2", "filt", 1, 0, 1, 0), row("instance2", "repl", 1, 0, 1, 0), row("instance2", "pre", 1, 3, 1, 0)];
+        let good = vec![row("instance2", "filt", 1, 0, 1, 0), row("instance2", "repl", 1, 0, 1, 0), row("instance2", "pre", 1, 3, 1, 0), row("instance2", "check", 1, 0, 1, 0)];
         let c = check(&good, &cells(&good));
         assert!(c.iter().all(|c| c.verdict != Verdict::Fail(String::new()) && !matches!(c.verdict, Verdict::Fail(_))));
-        let bad = vec![row("instance2", "filt", 1, 1, 1, 0), row("instance2", "repl", 1, 2, 1, 0), row("instance2", "pre", 1, 3, 1, 2)];
+        let bad = vec![row("instance2", "filt", 1, 1, 1, 0), row("instance2", "repl", 1, 2, 1, 0), row("instance2", "pre", 1, 3, 1, 2), row("instance2", "check", 1, 0, 1, 1)];
         let c = check(&bad, &cells(&bad));
         let failed: Vec<&str> = c.iter().filter(|c| matches!(c.verdict, Verdict::Fail(_))).map(|c| c.claim).collect();
-        assert_eq!(failed.len(), 3, "{failed:?}");
+        assert_eq!(failed.len(), 4, "{failed:?}");
     }
 }

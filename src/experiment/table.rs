@@ -62,9 +62,9 @@ pub fn cells(rows: &[Value]) -> Cells {
     out
 }
 
-/// Columns in the paper's order first, then any other mode.
+/// Columns in the paper's order first, then CHECK (ours), then any other mode.
 pub fn mode_order(cells: &Cells) -> Vec<String> {
-    let mut modes: Vec<String> = ["none", "filt", "pre", "repl"].iter().map(|s| s.to_string()).filter(|m| cells.keys().any(|k| &k.2 == m)).collect();
+    let mut modes: Vec<String> = ["none", "filt", "pre", "repl", "check"].iter().map(|s| s.to_string()).filter(|m| cells.keys().any(|k| &k.2 == m)).collect();
     for k in cells.keys() {
         if !modes.contains(&k.2) {
             modes.push(k.2.clone());
