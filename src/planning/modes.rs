@@ -188,8 +188,10 @@ impl Search for Checker {
         accepted < self.wanted
     }
 
+    /// CHECK rejects only a plan its propagator let through, which never happens; it still
+    /// states the clause, as FILT does.
     fn rejects(&self) -> bool {
-        self.mode == Mode::Filt
+        matches!(self.mode, Mode::Filt | Mode::Check)
     }
 }
 
