@@ -304,13 +304,13 @@ pub trait Search {
 pub trait Watcher {
     /// Judge the actions true in the solver's assignment, as [`History::actions`] renders them,
     /// with their transition, ordered by transition; only Boolean actions (`o(a,true,t)`) are
-    /// watched. The assignment is total (see `Bridge::init_actions`), though clingo may still
-    /// reject it for reasons of its own; a watcher should read a partial one correctly too, so
-    /// that the check mode stays a choice of this module.
+    /// watched. The assignment is total, before clingo reports it as a model (see
+    /// `Bridge::init_actions`); a watcher should read a partial one correctly too, so that the
+    /// check mode stays a choice of this module.
     ///
     /// Every nogood must consist of actions from `true_actions` (clingo 5.6 can stall on a clause
     /// the assignment does not violate, clingo #364; others are not added) and must hold at
-    /// every length: it stays for the rest of the query.
+    /// every length: it may stay for the rest of the query.
     fn check(&mut self, true_actions: &[Action]) -> Watch;
 }
 
@@ -783,9 +783,9 @@ impl Bridge<'_> {
             init.freeze_literal(&l)?;
         }
         // On total assignments, before clingo reports them. Checking at every propagation
-        // fixpoint instead was as fast on the paper's instances but 4x slower on a cluttered
-        // scene (generated, 10 objects, 50 plans: 59 000 nogoods against 7 200): it forbids
-        // many prefixes that the goal would rule out anyway.
+        // fixpoint too (watching the actions, skipping fixpoints where none changed) was no
+        // faster: the same on the paper's instances, 3.6 s against 3.9 s on a generated
+        // 10-object scene, within the noise of the shared machine.
         init.set_check_mode(PropagatorCheckMode::Total);
         Ok(())
     }
@@ -805,9 +805,12 @@ impl Bridge<'_> {
             Watch::Nogoods(ns) => ns.iter().map(|n| self.actions.clause(n, |l| a.is_true(l), SolverLiteral::negate)).filter_map(Result::transpose).collect::<Result<_, _>>()?,
         };
         for c in clauses {
-            // Static: a nogood holds at every length, so it stays for the later solve calls.
+            // Learnt: kept for the later solve calls (a nogood holds at every length) unless
+            // clasp's deletion policy drops it, and then the plan is only checked again.
+            // Static clauses slowed the search on the 10-object scene 18x (69 s, 245 000
+            // nogoods, against 3.9 s and 11 000), the same elsewhere.
             self.watching.nogoods.fetch_add(1, Ordering::Relaxed);
-            if !ctl.add_clause(&c, ClauseType::Static)? || !ctl.propagate()? {
+            if !ctl.add_clause(&c, ClauseType::Learnt)? || !ctl.propagate()? {
                 return Ok(true);
             }
         }

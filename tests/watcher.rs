@@ -72,7 +72,8 @@ fn nogoods_remove_exactly_the_plans_that_contain_them_at_every_length() {
         let expected: BTreeSet<_> = all.models.iter().filter(|h| !nogoods.iter().any(|n| has(h, n))).map(|h| h.actions.clone()).collect();
         assert_eq!(plans(&a), expected, "{nogoods:?}");
         assert_eq!(a.rejected, 0, "{nogoods:?}: the propagator forbids, nothing is rejected afterwards");
-        // Each nogood is met at length 3 first and kept for length 4.
+        // Each nogood is met at length 3 first and kept for length 4 (nothing is deleted in
+        // so small a search).
         assert_eq!(a.nogoods, nogoods.len(), "{nogoods:?}");
         assert!(w.calls >= expected.len());
     }
@@ -94,5 +95,6 @@ fn a_watcher_that_stops_ends_the_search_without_models() {
     let mut quit = Quit(0);
     let a = search_watched(&desc, &program, &OPTS, None, &mut All, &mut quit).unwrap();
     assert_eq!((a.outcome, a.models.len(), quit.0), (Outcome::Unknown, 0, 1), "tried {:?}", a.tried);
-    assert!(a.tried.len() < 5, "the search went on after the stop: tried {:?}", a.tried);
+    assert_eq!(a.tried, vec![0, 1, 2, 3], "the first length with a plan is the last one tried");
 }
+
