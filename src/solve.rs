@@ -615,10 +615,10 @@ fn action_atoms(atoms: &clingo::SymbolicAtoms) -> Result<Vec<(Action, SolverLite
     let mut out = Vec::new();
     for a in atoms.iter_with_signature(sig)? {
         let s = a.symbol()?;
-        if let [c, v, t] = s.arguments()?.as_slice() {
-            if v.to_string() == "true" {
-                out.push(((c.to_string(), t.number()? as u32), a.literal()?));
-            }
+        if let [c, v, t] = s.arguments()?.as_slice()
+            && v.to_string() == "true"
+        {
+            out.push(((c.to_string(), t.number()? as u32), a.literal()?));
         }
     }
     Ok(out)
