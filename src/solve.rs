@@ -868,6 +868,10 @@ fn statistics_tree(s: &clingo::Statistics, key: u64, depth: usize) -> Option<ser
 struct Decoder {
     /// Declaration order of the constants, for printing; unknown constants sort last.
     order: HashMap<(String, usize), ConstId>,
+    /// Each (constant, value) pair rendered once: the same atoms recur in every model, and
+    /// clingo renders symbols through C++ streams, which dominated enumerations of thousands
+    /// of plans (filt).
+    rendered: RefCell<HashMap<(Symbol, Symbol), Option<(ConstId, String)>>>,
 }
 
 impl Decoder {
@@ -875,13 +879,24 @@ impl Decoder {
         let order = desc
             .map(|d| d.constants.iter().enumerate().map(|(i, c)| ((c.name.clone(), c.args.len()), i)).collect())
             .unwrap_or_default();
-        Decoder { order }
+        Decoder { order, rendered: RefCell::new(HashMap::new()) }
+    }
+
+    fn render(&self, c: Symbol, v: Symbol) -> Option<(ConstId, String)> {
+        let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
+        let id = self.order.get(&key).copied().unwrap_or(usize::MAX);
+        match v.to_string().as_str() {
+            "true" => Some((id, c.to_string())),
+            "false" | "none" => None,
+            value => Some((id, format!("{c}={value}"))),
+        }
     }
 
     fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
         let n = horizon as usize;
         let mut states: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n + 1];
         let mut actions: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n];
+        let mut rendered = self.rendered.borrow_mut();
         for s in symbols {
             let (Ok(name), Ok(args)) = (s.name(), s.arguments()) else { continue };
             let (slot, c, v) = match (name, args.as_slice()) {
@@ -896,14 +911,9 @@ impl Decoder {
                 ("r", [c, v]) => (&mut states[0], *c, *v),
                 _ => continue,
             };
-            let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
-            let id = self.order.get(&key).copied().unwrap_or(usize::MAX);
-            let text = match v.to_string().as_str() {
-                "true" => c.to_string(),
-                "false" | "none" => continue,
-                value => format!("{c}={value}"),
-            };
-            slot.push((id, text));
+            if let Some(atom) = rendered.entry((c, v)).or_insert_with(|| self.render(c, v)) {
+                slot.push(atom.clone());
+            }
         }
         let render = |v: Vec<Vec<(ConstId, String)>>| -> Vec<Vec<String>> {
             v.into_iter()
