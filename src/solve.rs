@@ -392,9 +392,12 @@ fn search_program(
     // Enumerate everything and count accepted models here: clingo's own limit would count
     // rejected models too.
     let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), "0".to_string()];
-    // Count histories, not answer sets: auxiliary atoms must never multiply models.
-    args.push("--project=show".into());
-    args.extend(opts.solver_args.iter().cloned());
+    // Count histories, not answer sets: auxiliary atoms must never multiply models. A user's
+    // own `--project=…` replaces ours (clingo rejects an option given twice).
+    if !opts.solver_args.iter().any(|a| a.starts_with("--project")) {
+        args.push("--project=show".into());
+    }
+    args.extend(opts.solver_args.iter().filter(|a| !a.starts_with("--stats") && !a.starts_with("--warn")).cloned());
     let functions = Handler { oracle: oracle.clone(), seen: HashMap::new() };
     let decoder = Decoder::new(desc);
     match watcher {
@@ -445,7 +448,9 @@ fn horizons<C: ControlCtx>(
             }
         }
         let first = if t == 0 { Part::new("base", vec![])? } else { Part::new("step", vec![n])? };
-        let mut parts = vec![first, Part::new("check", vec![n])?];
+        // clingo's incmode order (check, then the step): the same ground program numbered
+        // the same way, so a search here is the search `clingo` makes on our output.
+        let mut parts = vec![Part::new("check", vec![n])?, first];
         for name in &run.learned {
             parts.push(Part::new(name, vec![n])?);
         }
