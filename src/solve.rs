@@ -433,10 +433,7 @@ fn horizons<C: ControlCtx>(
     ctl.add("step", &[program.param.as_str()], &program.step)?;
     ctl.add("check", &[program.param.as_str()], &program.check)?;
 
-    let (imin, imax) = match opts.maxstep {
-        MaxStep::Exact(n) => (n, Some(n)),
-        MaxStep::Range(a, b) => (a, b),
-    };
+    let (imin, imax) = opts.maxstep.bounds();
     let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching };
     let mut t: u32 = 0;
     let mut last_sat: Option<u32> = None;

@@ -162,10 +162,7 @@ pub fn run_translate(args: TranslateArgs) -> ExitCode {
 /// clingo's `incmode` solves every horizon from 0 while below `imin` and stops at the first
 /// model after it; lengths below the range are made unsatisfiable so none is taken.
 fn incmode(maxstep: &MaxStep, param: &str) -> String {
-    let (min, max) = match *maxstep {
-        MaxStep::Exact(n) => (n, Some(n)),
-        MaxStep::Range(a, b) => (a, b),
-    };
+    let (min, max) = maxstep.bounds();
     let mut out = String::from("\n% clingo's incremental mode over the query's maxstep range\n#include <incmode>.\n");
     out += &format!("#const imin = {min}.\n");
     if let Some(b) = max {

@@ -175,6 +175,16 @@ pub enum MaxStep {
     Range(u32, Option<u32>),
 }
 
+impl MaxStep {
+    /// The shortest and longest length to try (`None`: no bound).
+    pub fn bounds(&self) -> (u32, Option<u32>) {
+        match *self {
+            MaxStep::Exact(n) => (n, Some(n)),
+            MaxStep::Range(a, b) => (a, b),
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct QueryItem {
     pub formula: Formula,
