@@ -391,13 +391,16 @@ fn search_program(
     let start = Instant::now();
     // Enumerate everything and count accepted models here: clingo's own limit would count
     // rejected models too.
-    let mut args = vec!["--warn=none".to_string(), "--stats".to_string(), "0".to_string()];
-    // Count histories, not answer sets: auxiliary atoms must never multiply models. A user's
-    // own `--project=…` replaces ours (clingo rejects an option given twice).
-    if !opts.solver_args.iter().any(|a| a.starts_with("--project")) {
-        args.push("--project=show".into());
+    let mut args = vec!["0".to_string()];
+    // Quiet, with statistics, and counting histories, not answer sets (auxiliary atoms must
+    // never multiply models). A user's own setting of one of these options replaces ours:
+    // clingo rejects an option given twice.
+    for (option, ours) in [("--warn", "--warn=none"), ("--stats", "--stats"), ("--project", "--project=show")] {
+        if !opts.solver_args.iter().any(|a| a.starts_with(option)) {
+            args.push(ours.into());
+        }
     }
-    args.extend(opts.solver_args.iter().filter(|a| !a.starts_with("--stats") && !a.starts_with("--warn")).cloned());
+    args.extend(opts.solver_args.iter().cloned());
     let functions = Handler { oracle: oracle.clone(), seen: HashMap::new() };
     let decoder = Decoder::new(desc);
     match watcher {
