@@ -15,7 +15,7 @@
 use super::plan::{Move, Plan, State};
 use super::problem::Problem;
 use super::nogood::generalise;
-use super::replay::{Ask, replay, step};
+use super::replay::{Ask, replay};
 use crate::oracle::{Oracle, OracleError, Value};
 use crate::perception::Perception;
 use crate::solve::{Action, History, OracleCalls, Search, Verdict, Watch, Watcher};
@@ -219,27 +219,23 @@ impl PrefixCheck {
 impl Watcher for PrefixCheck {
     fn check(&mut self, true_actions: &[Action]) -> Watch {
         let prefix = prefix(true_actions);
-        let mut state = self.initial.clone();
+        let moves: Result<Vec<Move>, String> = prefix.iter().map(|(a, _)| Move::parse(a)).collect();
+        let plan = match moves {
+            Ok(moves) => Plan { moves },
+            Err(e) => {
+                self.error = Some(e);
+                return Watch::Stop;
+            }
+        };
         let mut ask = asker(&self.calls);
-        let ask: &mut Ask = &mut ask;
-        for (k, (action, _)) in prefix.iter().enumerate() {
-            let m = match Move::parse(action) {
-                Ok(m) => m,
-                Err(e) => {
-                    self.error = Some(e);
-                    return Watch::Stop;
-                }
-            };
-            match step(&mut state, k, &m, ask) {
-                Ok(None) => {}
-                Ok(Some(_)) => return Watch::Nogoods(vec![prefix[..=k].to_vec()]),
-                Err(e) => {
-                    self.error = Some(format!("perception failure: {e}"));
-                    return Watch::Stop;
-                }
+        match replay(&self.initial, &plan, &mut ask) {
+            Ok((Some(v), _)) => Watch::Nogoods(v.step().map(|k| prefix[..=k].to_vec()).into_iter().collect()),
+            Ok((None, _)) => Watch::Nogoods(Vec::new()),
+            Err(e) => {
+                self.error = Some(format!("perception failure: {e}"));
+                Watch::Stop
             }
         }
-        Watch::Nogoods(Vec::new())
     }
 }
 
