@@ -1,16 +1,8 @@
 //! The command line as users and tools see it: the JSON keys tools depend on, exit codes,
 //! timeouts that end cleanly, and translations that name their laws.
 
-use std::process::Command;
-
-fn causeway(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .expect("run causeway");
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
-}
+mod common;
+use common::causeway;
 
 #[test]
 fn json_answer_has_the_documented_keys() {

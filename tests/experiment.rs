@@ -3,16 +3,9 @@
 //! into the same grid.
 
 use std::path::Path;
-use std::process::Command;
 
-fn causeway(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .expect("run causeway");
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
-}
+mod common;
+use common::causeway;
 
 fn rows(dir: &Path) -> Vec<serde_json::Value> {
     let text = std::fs::read_to_string(dir.join("runs.jsonl")).expect("runs.jsonl");
