@@ -32,6 +32,15 @@ fn translation_variants_are_equivalent() {
 }
 
 #[test]
+fn split_bodies_keep_the_histories() {
+    for q in ["0", "1", "4", "5"] {
+        let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);
+        assert_eq!(v["equivalent"], true, "query {q}: {v}");
+        assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "query {q}: {v}");
+    }
+}
+
+#[test]
 fn a_wrong_encoding_is_caught_with_a_witness_plan() {
     let v = compare("encodings/blocks.cp", "tests/data/blocks-covered-moves.lp", &[]);
     assert_eq!(v["equivalent"], false, "{v}");

@@ -14,6 +14,7 @@ const SNAPSHOTS: &[(&str, &str)] = &[
     ("delivery", "tests/cplus/delivery.cp"),
     ("dogs", "tests/cplus/dogs.cp"),
     ("static_nonexec", "tests/cplus/static_nonexec.cp"),
+    ("convoy", "tests/cplus/convoy.cp"),
 ];
 
 #[test]

@@ -33,6 +33,7 @@ pub struct InputArgs {
 pub enum EncodingArg {
     Standard,
     Pairwise,
+    Unprojected,
 }
 
 impl From<EncodingArg> for Encoding {
@@ -40,6 +41,7 @@ impl From<EncodingArg> for Encoding {
         match e {
             EncodingArg::Standard => Encoding::Standard,
             EncodingArg::Pairwise => Encoding::PairwiseUniqueness,
+            EncodingArg::Unprojected => Encoding::Unprojected,
         }
     }
 }

@@ -9,6 +9,7 @@ pub mod desc;
 pub mod eval;
 pub mod load;
 pub mod parse;
+mod project;
 pub mod read;
 pub mod syntax;
 pub mod translate;

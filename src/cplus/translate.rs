@@ -45,6 +45,9 @@ pub enum Encoding {
     /// Defaults and exogeneity as choice rules with explicit "at most one / at least one"
     /// integrity constraints instead of `#count` aggregates.
     PairwiseUniqueness,
+    /// The standard translation without splitting rule bodies (`project`): a comparison of
+    /// two constants' values stays one join over both.
+    Unprojected,
 }
 
 pub fn translate(
@@ -301,7 +304,7 @@ impl Translator<'_> {
     /// `atom` has `V` in its value position.
     fn unique(&self, atom: &str, dom: &str, comma: &str) -> String {
         match self.encoding {
-            Encoding::Standard => format!(":- {comma}#count {{ V : {atom}, sort({dom},V) }} != 1."),
+            Encoding::Standard | Encoding::Unprojected => format!(":- {comma}#count {{ V : {atom}, sort({dom},V) }} != 1."),
             Encoding::PairwiseUniqueness => {
                 let with = |v: &str| atom.replace(",V,", &format!(",{v},")).replace(",V)", &format!(",{v})"));
                 format!(
@@ -514,6 +517,13 @@ impl Translator<'_> {
         self.conditions(&law.condition, times, &mut body, &mut out);
         self.head_component = None;
         let body = self.complete_law(&law.vars, body);
+        let body = if self.encoding == Encoding::Unprojected {
+            body
+        } else {
+            let (defs, body) = super::project::project(&head_text, body, &mut || format!("aux{}", self.aux_id()));
+            out.rules.extend(defs);
+            body
+        };
         let mut text = String::new();
         for r in out.rules {
             let _ = writeln!(text, "{r}");
@@ -924,13 +934,13 @@ enum Placement {
 
 /// A body literal binds its variables if it is a positive atom (no `not`, no comparison,
 /// no external call).
-fn binds(lit: &str) -> bool {
+pub(super) fn binds(lit: &str) -> bool {
     !(lit.starts_with("not ") || lit.starts_with('#') || lit.starts_with('@') || lit.contains(' '))
 }
 
 /// Collect the variables of a literal into `all`, and into `bound` those that stand directly
 /// as an argument (not inside arithmetic) of a binding literal.
-fn scan_vars(lit: &str, binding: bool, bound: &mut BTreeSet<String>, all: &mut BTreeSet<String>) {
+pub(super) fn scan_vars(lit: &str, binding: bool, bound: &mut BTreeSet<String>, all: &mut BTreeSet<String>) {
     let b = lit.as_bytes();
     let mut i = 0;
     while i < b.len() {
