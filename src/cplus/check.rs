@@ -1011,6 +1011,14 @@ impl<'a> Checker<'a> {
                 if name == "abs" && args.len() == 1 {
                     return Some(Term::Abs(Box::new(self.term(&args[0], None, sc)?)));
                 }
+                if (name == "min" || name == "max") && !self.const_ids.contains_key(&(name.to_string(), args.len())) {
+                    if args.len() != 2 {
+                        self.diags.error(span, format!("`{name}` takes two arguments"));
+                        return None;
+                    }
+                    let (a, b) = (self.term(&args[0], None, sc)?, self.term(&args[1], None, sc)?);
+                    return Some(extremum(name == "max", a, b));
+                }
                 if let Some(&id) = self.const_ids.get(&(name.to_string(), args.len())) {
                     let c = self.const_args(id, args, sc)?;
                     if let Some(exp) = expected {
@@ -1275,4 +1283,13 @@ fn kind_name_matches(name: &str, kind: ConstKind) -> bool {
         "attribute" => matches!(kind, Attribute { .. }),
         _ => false,
     }
+}
+
+/// `min(a,b)` and `max(a,b)` of Prolog's arithmetic, which clingo's terms lack, as
+/// `(a+b-|a-b|)/2` and `(a+b+|a-b|)/2`: exact, since the numerator is twice the result.
+fn extremum(max: bool, a: Term, b: Term) -> Term {
+    let sum = Term::Arith(BinOp::Add, Box::new(a.clone()), Box::new(b.clone()));
+    let gap = Term::Abs(Box::new(Term::Arith(BinOp::Sub, Box::new(a), Box::new(b))));
+    let twice = Term::Arith(if max { BinOp::Add } else { BinOp::Sub }, Box::new(sum), Box::new(gap));
+    Term::Arith(BinOp::Div, Box::new(twice), Box::new(Term::Int(2)))
 }

@@ -12,6 +12,10 @@ pub fn ground_int(e: &Expr, names: &dyn Fn(&str) -> Option<i64>) -> Option<i64> 
         ExprKind::Neg(a) => ground_int(a, names)?.checked_neg(),
         ExprKind::Ident(n) => names(n),
         ExprKind::App(f, args) if f == "abs" && args.len() == 1 => ground_int(&args[0], names)?.checked_abs(),
+        ExprKind::App(f, args) if (f == "min" || f == "max") && args.len() == 2 => {
+            let (a, b) = (ground_int(&args[0], names)?, ground_int(&args[1], names)?);
+            Some(if f == "min" { a.min(b) } else { a.max(b) })
+        }
         ExprKind::Bin(op, a, b) if op.is_arithmetic() => {
             arith(*op, ground_int(a, names)?, ground_int(b, names)?)
         }

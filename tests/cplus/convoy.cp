@@ -13,7 +13,7 @@
 %   query 4: both at 0 in one lane, neither ahead at 1: neither or both advance: 2.
 %   query 5: the shortest length with a at 2 ahead of b from the same start as query 4 is 2,
 %     with b left at 0 or 1 and a advancing twice: b stays, or advances at 0 or at 1: 3.
-% Cross-check: `causeway compare tests/cplus/convoy.cp tests/cplus/convoy.cp --encoding-b
+% Cross-check: crosscheck/convoy.py; and `causeway compare tests/cplus/convoy.cp tests/cplus/convoy.cp --encoding-b
 % unprojected` (tests/compare.rs) finds the same histories without the split.
 %
 % expect: query 0: SATISFIABLE maxstep 0 models 36
