@@ -55,6 +55,9 @@ pub struct Comparison {
     /// Same outcome, same shortest length, and every model at that length enumerated on both
     /// sides with the same sets of histories.
     pub equivalent: bool,
+    /// Both sides answered and enumerated every model at their length: only then does
+    /// `equivalent: false` mean a difference rather than an incomplete enumeration.
+    pub decided: bool,
     pub plans_equal: bool,
     pub histories_equal: bool,
     /// A plan of A that B lacks, and one of B that A lacks.
@@ -99,18 +102,15 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         let ys = plans(y);
         x.answer.models.iter().find(|m| !ys.contains(&m.actions)).cloned()
     };
-    let equivalent = a.answer.outcome == b.answer.outcome
-        && a.answer.outcome != Outcome::Unknown
-        && a.answer.maxstep == b.answer.maxstep
-        && a.answer.exhausted
-        && b.answer.exhausted
-        && histories_equal;
+    let decided = [&a, &b].iter().all(|s| s.answer.outcome != Outcome::Unknown && s.answer.exhausted);
+    let equivalent = decided && a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep && histories_equal;
     Ok(Comparison {
         only_in_a: first_missing(&a, &b),
         only_in_b: first_missing(&b, &a),
         a,
         b,
         equivalent,
+        decided,
         plans_equal,
         histories_equal,
     })

@@ -32,6 +32,14 @@ fn translation_variants_are_equivalent() {
 }
 
 #[test]
+fn a_partial_enumeration_leaves_equivalence_undecided() {
+    let v = compare("encodings/blocks.cp", "encodings/blocks.cp", &["--maxstep", "6", "--models", "1"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&false.into(), &false.into()), "{v}");
+    let v = compare("encodings/blocks.cp", "encodings/blocks.cp", &["--maxstep", "6"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
+}
+
+#[test]
 fn split_bodies_keep_the_histories() {
     for q in ["0", "1", "4", "5"] {
         let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);

@@ -79,7 +79,7 @@ fn side_json(s: &SideReport) -> serde_json::Value {
 fn to_json(c: &Comparison) -> serde_json::Value {
     let plan = |h: &Option<History>| h.as_ref().map(|m| json!({"states": m.states, "actions": m.actions}));
     json!({
-        "equivalent": c.equivalent, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal,
+        "equivalent": c.equivalent, "decided": c.decided, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal,
         "a": side_json(&c.a), "b": side_json(&c.b),
         "only_in_a": plan(&c.only_in_a), "only_in_b": plan(&c.only_in_b),
     })
@@ -91,7 +91,8 @@ fn print_text(c: &Comparison) {
     let (a, b) = (&c.a.answer, &c.b.answer);
     let row = |k: &str, x: String, y: String| println!("| {k} | {x} | {y} |");
     row("result", a.outcome.as_str().into(), b.outcome.as_str().into());
-    row("shortest length", format!("{:?}", a.maxstep), format!("{:?}", b.maxstep));
+    let length = |x: &crate::solve::Answer| x.maxstep.map_or("none".to_string(), |n| n.to_string());
+    row("shortest length", length(a), length(b));
     let count = |x: &crate::solve::Answer| format!("{}{}", x.models.len(), if x.exhausted { "" } else { "+" });
     row("models", count(a), count(b));
     row("ground atoms", a.stats.atoms.to_string(), b.stats.atoms.to_string());
@@ -99,8 +100,15 @@ fn print_text(c: &Comparison) {
     row("ground (s)", format!("{:.3}", a.stats.ground_s), format!("{:.3}", b.stats.ground_s));
     row("solve (s)", format!("{:.3}", a.stats.solve_s), format!("{:.3}", b.stats.solve_s));
     println!();
-    println!("plans equal: {}   histories equal: {}", c.plans_equal, c.histories_equal);
-    println!("{}", if c.equivalent { "EQUIVALENT" } else { "NOT EQUIVALENT" });
+    let of = if c.decided { "" } else { " (of the models found)" };
+    println!("plans equal: {}   histories equal: {}{of}", c.plans_equal, c.histories_equal);
+    if c.equivalent {
+        println!("EQUIVALENT");
+    } else if c.decided {
+        println!("NOT EQUIVALENT");
+    } else {
+        println!("UNDECIDED: not every model was enumerated on both sides (--models 0 decides)");
+    }
     for (side, h) in [("A", &c.only_in_a), ("B", &c.only_in_b)] {
         if let Some(h) = h {
             println!("\na plan only {side} has:");
