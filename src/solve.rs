@@ -631,11 +631,11 @@ fn action_atoms(atoms: &clingo::SymbolicAtoms) -> Result<Vec<(Action, SolverLite
 
 /// The solve control behind a model, through clingo-sys: `Model::context()` passes a NULL
 /// out-pointer and crashes (clingo-rs bug B3). In C++ the solve control is the model.
-fn solve_control(m: &clingo::Model) -> Option<&mut clingo::SolveControl> {
+fn solve_control(m: &mut clingo::Model) -> Option<&mut clingo::SolveControl> {
     let mut out = std::ptr::null_mut();
     // SAFETY: `m` is a live model of a running solve call; clingo_model_context only reads it
     // and writes the out-pointer, which lives as long as the model.
-    let ok = unsafe { clingo_sys::clingo_model_context(m as *const clingo::Model as *const clingo_sys::clingo_model_t, &mut out) };
+    let ok = unsafe { clingo_sys::clingo_model_context(m as *mut clingo::Model as *const clingo_sys::clingo_model_t, &mut out) };
     if !ok || out.is_null() {
         return None;
     }
@@ -670,7 +670,7 @@ fn enumerate<C: ControlCtx>(ctl: GenericControl<C>, decoder: &Decoder, horizon: 
             h.cancel()?;
             break EnumEnd::Interrupted;
         }
-        let Some(m) = h.model()? else { break if run.watcher_stopped() { EnumEnd::Stopped } else { EnumEnd::Exhausted { sat } } };
+        let Some(m) = h.model_mut()? else { break if run.watcher_stopped() { EnumEnd::Stopped } else { EnumEnd::Exhausted { sat } } };
         sat = true;
         let history = decoder.history(&m.symbols(ShowType::SHOWN)?, horizon);
         match hook.on_model(&history, horizon) {
