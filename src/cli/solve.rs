@@ -31,8 +31,12 @@ pub struct InputArgs {
 
 #[derive(Copy, Clone, Debug, ValueEnum, PartialEq, Eq)]
 pub enum EncodingArg {
+    /// The standard translation (`#count` exactly-one; bodies split where a comparison joins
+    /// two constants' values).
     Standard,
+    /// Exactly-one values by pairwise constraints instead of `#count`.
     Pairwise,
+    /// The standard translation without splitting bodies.
     Unprojected,
 }
 
