@@ -7,25 +7,22 @@
 //! is replaced by an auxiliary atom over the group's other variables, defined by
 //! `aux(Ys,T) :- A, comparisons, guards.` That is the "exists X" the body meant, so the
 //! answer sets are the same, and `aux` is a function of the fluents, so no model is
-//! multiplied. The ground program shrinks from |X|·|Y| rules per join to |X|·|Y| rules once
-//! plus |Y| uses.
+//! multiplied. This is done only where it shrinks the ground program: a comparison must join
+//! X to another constant's value, and the body must have at least three fluent or action
+//! atoms (with two, each pair of values is one short nogood already).
 //!
 //! Literals are the translator's texts; a positive atom is recognised by `binds`.
 
-use super::translate::{binds, scan_vars};
+use super::translate::{binds, mentions_var, scan_vars};
 use std::collections::BTreeSet;
 
 /// Rewrite `body` (of a rule with head `head`) while a variable can be projected; returns
 /// the definitions of the auxiliary atoms made and the new body. `fresh` names them.
 pub(super) fn project(head: &str, mut body: Vec<String>, fresh: &mut dyn FnMut() -> String) -> (Vec<String>, Vec<String>) {
-    let mut head_vars = BTreeSet::new();
-    scan_vars(head, false, &mut BTreeSet::new(), &mut head_vars);
+    let head_vars = vars([head]);
     let mut rules = Vec::new();
     while let Some(p) = candidate(&head_vars, &body) {
-        let mut args = BTreeSet::new();
-        for l in &p.def {
-            scan_vars(l, false, &mut BTreeSet::new(), &mut args);
-        }
+        let mut args = vars(&p.def);
         args.remove(&p.var);
         let mut args: Vec<String> = args.into_iter().collect();
         args.extend(time_of(&body[p.atom]).map(str::to_string));
@@ -54,49 +51,41 @@ struct Projection {
 
 /// The first variable of `body` that can be projected.
 fn candidate(head_vars: &BTreeSet<String>, body: &[String]) -> Option<Projection> {
-    let mut vars = BTreeSet::new();
-    for l in body {
-        scan_vars(l, false, &mut BTreeSet::new(), &mut vars);
+    if body.iter().filter(|l| fluent_args(l).is_some()).count() < 3 {
+        return None;
     }
-    'var: for x in vars.iter().filter(|v| !head_vars.contains(*v)) {
-        let (mut atom, mut group, mut comparisons) = (None, Vec::new(), 0);
+    'var: for x in vars(body).iter().filter(|v| !head_vars.contains(*v)) {
+        let (mut atom, mut guards, mut comparisons) = (None, Vec::new(), Vec::new());
         for (i, lit) in body.iter().enumerate() {
-            if !mentions(lit, x) {
+            if !mentions_var(lit, x) {
                 continue;
             }
             if is_guard(lit, x) {
-                group.push(i);
+                guards.push(i);
             } else if is_comparison(lit) {
-                comparisons += 1;
-                group.push(i);
+                comparisons.push(i);
             } else if atom.is_none() && value_of(lit) == Some(x.as_str()) {
                 atom = Some(i);
             } else {
                 continue 'var;
             }
         }
-        let (Some(atom), true) = (atom, comparisons > 0) else { continue };
+        let Some(atom) = atom else { continue };
         // Worth it only where a comparison joins X to the value of another constant: a filter
         // on X alone costs the grounder nothing, and against an argument (`cross(S,W)`) the
         // join is only as large as the atoms that exist, which the auxiliary atom would not be.
-        let joined = group.iter().filter(|&&i| is_comparison(&body[i])).any(|&i| {
-            let mut ys = BTreeSet::new();
-            scan_vars(&body[i], false, &mut BTreeSet::new(), &mut ys);
-            ys.iter().any(|y| y != x && body.iter().enumerate().any(|(j, l)| j != atom && value_of(l) == Some(y.as_str())))
-        });
-        // With only the two atoms, each pair of values is one short nogood already, which the
-        // solver handles better than an auxiliary atom in between (ferryman's constraints).
-        if !joined || body.iter().filter(|l| fluent_args(l).is_some()).count() < 3 {
+        let joined = vars(comparisons.iter().map(|&i| &body[i]))
+            .iter()
+            .any(|y| y != x && body.iter().enumerate().any(|(j, l)| j != atom && value_of(l) == Some(y.as_str())));
+        if !joined {
             continue;
         }
+        let mut group: Vec<usize> = comparisons.into_iter().chain(guards).collect();
+        group.sort_unstable();
         let mut bound = BTreeSet::new();
         scan_vars(&body[atom], true, &mut bound, &mut BTreeSet::new());
         let mut def: Vec<String> = std::iter::once(atom).chain(group.iter().copied()).map(|i| body[i].clone()).collect();
-        let mut others = BTreeSet::new();
-        for l in &def {
-            scan_vars(l, false, &mut BTreeSet::new(), &mut others);
-        }
-        for y in others.iter().filter(|y| *y != x && !bound.contains(*y)) {
+        for y in vars(&def).iter().filter(|y| *y != x && !bound.contains(*y)) {
             match body.iter().find(|l| is_guard(l, y)) {
                 Some(g) => def.push(g.clone()),
                 None => continue 'var,
@@ -107,19 +96,18 @@ fn candidate(head_vars: &BTreeSet<String>, body: &[String]) -> Option<Projection
     None
 }
 
-fn mentions(lit: &str, v: &str) -> bool {
+/// The variables of some literals.
+fn vars<S: AsRef<str>>(lits: impl IntoIterator<Item = S>) -> BTreeSet<String> {
     let mut all = BTreeSet::new();
-    scan_vars(lit, false, &mut BTreeSet::new(), &mut all);
-    all.contains(v)
+    for l in lits {
+        scan_vars(l.as_ref(), false, &mut BTreeSet::new(), &mut all);
+    }
+    all
 }
 
 /// `sort(s,X)`: the guard of X alone.
 fn is_guard(lit: &str, v: &str) -> bool {
-    lit.starts_with("sort(") && lit.ends_with(&format!(",{v})")) && {
-        let mut all = BTreeSet::new();
-        scan_vars(lit, false, &mut BTreeSet::new(), &mut all);
-        all.len() == 1
-    }
+    lit.starts_with("sort(") && lit.ends_with(&format!(",{v})")) && vars([lit]).len() == 1
 }
 
 /// A built-in comparison such as `Q'1 >= Q'2` or `|(D1-D)| < 2`.

@@ -967,7 +967,7 @@ pub(super) fn scan_vars(lit: &str, binding: bool, bound: &mut BTreeSet<String>, 
     }
 }
 
-fn mentions_var(lit: &str, v: &str) -> bool {
+pub(super) fn mentions_var(lit: &str, v: &str) -> bool {
     let mut all = BTreeSet::new();
     scan_vars(lit, false, &mut BTreeSet::new(), &mut all);
     all.contains(v)
