@@ -435,8 +435,17 @@ fn horizons<C: ControlCtx>(
     ctl.add("base", &[], &program.base)?;
     ctl.add("step", &[program.param.as_str()], &program.step)?;
     ctl.add("check", &[program.param.as_str()], &program.check)?;
-
     let (imin, imax) = opts.maxstep.bounds();
+    // What clingo's incmode does on our output (`translate --incmode`): it solves below the
+    // minimum length too, where a constraint makes the query fail, and it declares the query
+    // external once more after the program's parts. Both change how the ground program is
+    // numbered and what the solver has learned, and with it the search; doing the same makes
+    // our search the one `clingo` makes on our output.
+    let p = program.param.as_str();
+    if imin > 0 {
+        ctl.add("check", &[p], &format!(":- query({p}), {p} < {imin}."))?;
+    }
+    ctl.add("check", &[p], &format!("#external query({p})."))?;
     let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching };
     let mut t: u32 = 0;
     let mut last_sat: Option<u32> = None;
@@ -460,6 +469,16 @@ fn horizons<C: ControlCtx>(
         run.stats.ground_s += ground_s;
         oracle_error(&oracle)?;
         let timed_out = deadline.is_some_and(|d| Instant::now() >= d);
+        if t < imin && !timed_out {
+            if let Some(l) = query_literal(&ctl, t)? {
+                ctl.assign_external(l, TruthValue::True)?;
+            }
+            let s0 = Instant::now();
+            let mut h = ctl.solve(SolveMode::empty(), &[])?;
+            h.get()?;
+            ctl = h.close()?;
+            run.stats.solve_s += s0.elapsed().as_secs_f64();
+        }
         if t >= imin && !timed_out {
             run.tried.push(t);
             if let Some(l) = query_literal(&ctl, t)? {
