@@ -451,10 +451,10 @@ fn horizons<C: ControlCtx>(
     let mut last_sat: Option<u32> = None;
     loop {
         let n = Symbol::create_number(t as i32);
-        if t > 0 {
-            if let Some(l) = query_literal(&ctl, t - 1)? {
-                ctl.release_external(l)?;
-            }
+        if t > 0
+            && let Some(l) = query_literal(&ctl, t - 1)?
+        {
+            ctl.release_external(l)?;
         }
         let first = if t == 0 { Part::new("base", vec![])? } else { Part::new("step", vec![n])? };
         // clingo's incmode order (check, then the step): the same ground program numbered
@@ -895,7 +895,7 @@ struct Decoder {
     /// Each (constant, value) pair rendered once: the same atoms recur in every model, and
     /// clingo renders symbols through C++ streams, which dominated enumerations of thousands
     /// of plans (filt).
-    rendered: RefCell<HashMap<(Symbol, Symbol), Option<(ConstId, String)>>>,
+    rendered: RefCell<HashMap<(Symbol, Symbol), Option<Rendered>>>,
 }
 
 impl Decoder {
@@ -991,12 +991,18 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     Ok(out)
 }
 
+/// A (constant, value) pair as the decoder prints it, under the constant it belongs to.
+type Rendered = (ConstId, String);
+
+/// A weight rule as the observer sees it: choice, head atoms, lower bound, weighted literals.
+type WeightRule = (bool, Vec<u32>, i32, Vec<(i32, i32)>);
+
 #[derive(Default)]
 struct Observed {
     facts: Vec<String>,
     names: HashMap<u32, String>,
     rules: Vec<(bool, Vec<u32>, Vec<i32>)>,
-    weight_rules: Vec<(bool, Vec<u32>, i32, Vec<(i32, i32)>)>,
+    weight_rules: Vec<WeightRule>,
 }
 
 struct Recorder(Rc<RefCell<Observed>>);

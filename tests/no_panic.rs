@@ -31,7 +31,7 @@ fn truncated_files_do_not_panic() {
         for cut in cuts.chain([text.len()]) {
             let copy = scratch.join(f.file_name().unwrap());
             std::fs::write(&copy, &text[..cut]).unwrap();
-            let run = std::panic::catch_unwind(|| read_description(&[copy.clone()], &CheckOptions::default(), false));
+            let run = std::panic::catch_unwind(|| read_description(std::slice::from_ref(&copy), &CheckOptions::default(), false));
             assert!(run.is_ok(), "{} cut at byte {cut} panics", f.display());
         }
     }

@@ -16,7 +16,9 @@ fn run_upto(scene: &str, mode: Mode, plans: usize, maxstep: u32) -> PlanReport {
 }
 
 /// (scene, mode, plans wanted, expected: feasible, infeasible == 0?, perception queries)
-const CASES: &[(&str, Mode, usize, usize, Option<bool>, Option<usize>)] = &[
+type Case = (&'static str, Mode, usize, usize, Option<bool>, Option<usize>);
+
+const CASES: &[Case] = &[
     ("instance1", Mode::None, 1, 0, Some(false), Some(0)),
     ("instance1", Mode::Pre, 1, 1, Some(true), Some(3)),
     ("instance1", Mode::PreLazy, 1, 1, Some(true), None),

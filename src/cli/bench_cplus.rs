@@ -216,10 +216,10 @@ fn peer_times(readme: &Path) -> Vec<(String, f64)> {
     let words: Vec<&str> = section.split_whitespace().collect();
     let mut out = Vec::new();
     for w in words.windows(3) {
-        if w[2].starts_with('s') && w[2].len() <= 2 {
-            if let Ok(t) = w[1].parse::<f64>() {
-                out.push((w[0].to_string(), t));
-            }
+        if w[2].starts_with('s') && w[2].len() <= 2
+            && let Ok(t) = w[1].parse::<f64>()
+        {
+            out.push((w[0].to_string(), t));
         }
     }
     out

@@ -104,10 +104,10 @@ impl<'a> Checker<'a> {
             // including file was meant to define.
             let mut unknown = None;
             e.walk(&mut |x| {
-                if let ExprKind::Ident(n) | ExprKind::Var(n) = &x.kind {
-                    if unknown.is_none() && !(n == "maxAdditive" && max_additive.is_some()) {
-                        unknown = Some((n.clone(), x.span));
-                    }
+                if let ExprKind::Ident(n) | ExprKind::Var(n) = &x.kind
+                    && unknown.is_none() && !(n == "maxAdditive" && max_additive.is_some())
+                {
+                    unknown = Some((n.clone(), x.span));
                 }
             });
             match unknown {
@@ -224,14 +224,14 @@ impl<'a> Checker<'a> {
                 ObjectItem::Name(sig) => {
                     let mut doms = Vec::new();
                     for a in &sig.args {
-                        if let SortRef::Named { name, .. } = a {
-                            if let Some(&id) = self.sort_ids.get(name) {
-                                if state[id] == 1 {
-                                    self.diags.error(sig.span, format!("object constructor `{}` is defined in terms of its own sort", sig.name));
-                                    continue;
-                                }
-                                self.members_of(id, subs, own, state);
+                        if let SortRef::Named { name, .. } = a
+                            && let Some(&id) = self.sort_ids.get(name)
+                        {
+                            if state[id] == 1 {
+                                self.diags.error(sig.span, format!("object constructor `{}` is defined in terms of its own sort", sig.name));
+                                continue;
                             }
+                            self.members_of(id, subs, own, state);
                         }
                         match self.domain(a) {
                             Some(d) => doms.push(d),
@@ -918,11 +918,11 @@ impl<'a> Checker<'a> {
 
     /// A constant application as a term naming the constant (not its value).
     fn constant_name(&mut self, e: &Expr, sc: &mut Scope) -> Option<Term> {
-        if let Some((name, args)) = e.as_app() {
-            if self.const_ids.contains_key(&(name.to_string(), args.len())) {
-                let c = self.constant_term(e, sc)?;
-                return Some(Term::Obj(self.desc.constants[c.id].name.clone(), c.args));
-            }
+        if let Some((name, args)) = e.as_app()
+            && self.const_ids.contains_key(&(name.to_string(), args.len()))
+        {
+            let c = self.constant_term(e, sc)?;
+            return Some(Term::Obj(self.desc.constants[c.id].name.clone(), c.args));
         }
         self.term(e, None, sc)
     }
@@ -1060,13 +1060,12 @@ impl<'a> Checker<'a> {
                 return None;
             }
         };
-        if let (Some(exp), Some(v)) = (expected, ground_value(&t)) {
-            if !(self.member_sets[exp.sort].contains(&v) || exp.none && v == Value::Id("none".into()))
-                && self.desc.sorts[exp.sort].horizon.is_none()
-            {
-                self.diags.error(span, format!("`{v}` is not in sort `{}`", self.domain_name(exp)));
-                return None;
-            }
+        if let (Some(exp), Some(v)) = (expected, ground_value(&t))
+            && !(self.member_sets[exp.sort].contains(&v) || exp.none && v == Value::Id("none".into()))
+            && self.desc.sorts[exp.sort].horizon.is_none()
+        {
+            self.diags.error(span, format!("`{v}` is not in sort `{}`", self.domain_name(exp)));
+            return None;
         }
         Some(t)
     }

@@ -146,7 +146,7 @@ impl Loader<'_> {
                     })
                     .collect(),
             ),
-            Statement::Law(law) => Statement::Law(Law {
+            Statement::Law(law) => Statement::Law(Box::new(Law {
                 action: law.action.map(&mut x),
                 head: x(law.head),
                 amount: law.amount.map(&mut x),
@@ -154,8 +154,8 @@ impl Loader<'_> {
                 after: law.after.map(&mut x),
                 unless: law.unless.map(&mut x),
                 where_: law.where_.map(&mut x),
-                ..law
-            }),
+                ..*law
+            })),
             other => other,
         }
     }

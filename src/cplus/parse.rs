@@ -460,7 +460,7 @@ impl Builder {
             law.action = it.next();
         }
         law.head = it.next().unwrap();
-        Ok(Statement::Law(law))
+        Ok(Statement::Law(Box::new(law)))
     }
 
     fn formula(&self, p: Pair<Rule>) -> Result<Expr> {

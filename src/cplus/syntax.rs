@@ -249,7 +249,7 @@ pub enum Statement {
     Asp { language: String, text: String, text_span: Span },
     Query(Vec<QueryItem>),
     NmQuery,
-    Law(Law),
+    Law(Box<Law>),
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -836,10 +836,10 @@ impl Translator<'_> {
             scan_vars(lit, binds(lit), &mut bound, &mut all);
         }
         for v in free_vars(f) {
-            if !bound.contains(&v) && !all.contains(&v) {
-                if let Some(d) = self.var_doms.get(&v).copied() {
-                    body.push(format!("sort({},{v})", self.domain(d)));
-                }
+            if !bound.contains(&v) && !all.contains(&v)
+                && let Some(d) = self.var_doms.get(&v).copied()
+            {
+                body.push(format!("sort({},{v})", self.domain(d)));
             }
         }
         self.complete(body)

@@ -63,8 +63,11 @@ pub fn bars(cells: &Cells, target: usize, metric: &str, title: &str, path: &Path
     root.present().map_err(|x| e(x.to_string()))
 }
 
-/// One line per series: (name, [(x, y, timed out)]).
-pub fn lines(series: &[(String, Vec<(f64, f64, bool)>)], title: &str, x_desc: &str, y_desc: &str, path: &Path) -> Result<(), String> {
+/// A named line of points (x, y, whether a run behind the point timed out).
+pub type Series = (String, Vec<(f64, f64, bool)>);
+
+/// One line per series.
+pub fn lines(series: &[Series], title: &str, x_desc: &str, y_desc: &str, path: &Path) -> Result<(), String> {
     let xs = series.iter().flat_map(|(_, p)| p.iter().map(|q| q.0));
     let (x0, x1) = xs.clone().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
     let (x0, x1) = if x0.is_finite() { (x0, x1.max(x0 + 1.0)) } else { (0.0, 1.0) };

@@ -2,6 +2,7 @@
 //! on a larger grid, each task "move obj1 to a free cell at the back", solved in every mode, to
 //! see how time and perception queries grow with clutter.
 
+use super::figures::Series;
 use crate::perception::{Cell, Grid, ModelDb, Scene};
 use crate::perception::scene::Goal;
 use serde_json::Value;
@@ -38,9 +39,9 @@ pub fn objects_of(scene: &str) -> Option<f64> {
 }
 
 /// (mode, [(objects, mean of metric, any timeout)]) for the scaling rows.
-pub fn series(rows: &[Value], metric: &str) -> Vec<(String, Vec<(f64, f64, bool)>)> {
+pub fn series(rows: &[Value], metric: &str) -> Vec<Series> {
     let cells = super::table::cells(rows);
-    let mut out: Vec<(String, Vec<(f64, f64, bool)>)> = Vec::new();
+    let mut out: Vec<Series> = Vec::new();
     for mode in super::table::mode_order(&cells) {
         let mut pts: Vec<(f64, f64, bool)> = cells.iter().filter(|(k, _)| k.2 == mode).filter_map(|(k, c)| Some((objects_of(&k.1)?, c.mean(metric)?, c.timeouts > 0))).collect();
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -73,8 +73,11 @@ pub fn mode_order(cells: &Cells) -> Vec<String> {
     modes
 }
 
-/// (target, rows of [instance, metric, one value per mode]).
-fn tables(cells: &Cells) -> (Vec<String>, Vec<(usize, Vec<Vec<String>>)>) {
+/// A target's rows, each [instance, metric, one value per mode].
+type TargetRows = (usize, Vec<Vec<String>>);
+
+/// The modes, and the rows of every target.
+fn tables(cells: &Cells) -> (Vec<String>, Vec<TargetRows>) {
     let modes = mode_order(cells);
     let mut targets: Vec<usize> = cells.keys().map(|k| k.0).collect();
     targets.dedup();

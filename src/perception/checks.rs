@@ -72,8 +72,10 @@ fn stack_com(a: &Model, pose_a: &Pose, above: &[(&Model, Orientation)]) -> Vec3 
     moment / mass
 }
 
-/// Does `blocker` at `loc` in `ori` block the gripper's approach to `target` at `loc2` in `ori2`?
-pub fn reach_blocked(grid: &Grid, blocker: &Model, loc: Cell, ori: Orientation, target: &Model, loc2: Cell, ori2: Orientation, p: &CheckParams) -> bool {
+/// Does `blocker`, placed at a cell in an orientation, block the gripper's approach to `target`
+/// placed likewise?
+pub fn reach_blocked(grid: &Grid, blocker: (&Model, Cell, Orientation), target: (&Model, Cell, Orientation), p: &CheckParams) -> bool {
+    let ((blocker, loc, ori), (target, loc2, ori2)) = (blocker, target);
     let c = grid.centre(loc);
     let obstacle = blocker.pose(ori, 0.0, [c.x, c.y], 0.0);
     let goal = grid.centre(loc2);
@@ -104,10 +106,10 @@ fn surface_band(m: &Model, pose: &Pose, top: bool, p: &CheckParams) -> Vec<Vec2>
         for j in 0..=ny {
             let (x, y) = ((aabb.mins.x + i as f32 * p.sample).min(aabb.maxs.x), (aabb.mins.y + j as f32 * p.sample).min(aabb.maxs.y));
             let ray = Ray::new(Vec3::new(x, y, from), dir);
-            if let Some(t) = m.shape.cast_ray(pose, &ray, 1.0, true) {
-                if (from + dir.z * t - extreme).abs() <= p.band {
-                    pts.push(Vec2::new(x, y));
-                }
+            if let Some(t) = m.shape.cast_ray(pose, &ray, 1.0, true)
+                && (from + dir.z * t - extreme).abs() <= p.band
+            {
+                pts.push(Vec2::new(x, y));
             }
         }
     }
@@ -222,12 +224,12 @@ mod tests {
         let p = CheckParams::default();
         let c = |s: &str| s.parse::<Cell>().unwrap();
         // loc_3x1 in front of loc_3x2, loc_0x0 in front of loc_0x1.
-        assert!(reach_blocked(&grid, m("M20_100"), c("loc_3x1"), Vert, m("M30"), c("loc_3x2"), Vert, &p));
-        assert!(reach_blocked(&grid, m("M20_100"), c("loc_0x0"), Vert, m("M30"), c("loc_0x1"), Vert, &p));
+        assert!(reach_blocked(&grid, (m("M20_100"), c("loc_3x1"), Vert), (m("M30"), c("loc_3x2"), Vert), &p));
+        assert!(reach_blocked(&grid, (m("M20_100"), c("loc_0x0"), Vert), (m("M30"), c("loc_0x1"), Vert), &p));
         // Not behind it, not beside it, and a lying profile stays below the gripper.
-        assert!(!reach_blocked(&grid, m("M20_100"), c("loc_3x2"), Vert, m("M30"), c("loc_3x1"), Vert, &p));
-        assert!(!reach_blocked(&grid, m("M20_100"), c("loc_2x1"), Vert, m("M30"), c("loc_3x2"), Vert, &p));
-        assert!(!reach_blocked(&grid, m("F20_20_B"), c("loc_3x1"), HorizX, m("M30"), c("loc_3x2"), Vert, &p));
+        assert!(!reach_blocked(&grid, (m("M20_100"), c("loc_3x2"), Vert), (m("M30"), c("loc_3x1"), Vert), &p));
+        assert!(!reach_blocked(&grid, (m("M20_100"), c("loc_2x1"), Vert), (m("M30"), c("loc_3x2"), Vert), &p));
+        assert!(!reach_blocked(&grid, (m("F20_20_B"), c("loc_3x1"), HorizX), (m("M30"), c("loc_3x2"), Vert), &p));
         assert!(!may_block(&grid, c("loc_0x0"), c("loc_4x2"), db.max_reach_radius(), &p));
         assert!(may_block(&grid, c("loc_3x1"), c("loc_3x2"), db.max_reach_radius(), &p));
     }

@@ -47,7 +47,7 @@ pub trait ShapeSource {
         }
         let (a, b) = (self.model_of(obj)?, self.model_of(obj2)?);
         let db = self.db();
-        Ok(reach_blocked(&grid, &db.models[a], loc, ori, &db.models[b], loc2, ori2, &params))
+        Ok(reach_blocked(&grid, (&db.models[a], loc, ori), (&db.models[b], loc2, ori2), &params))
     }
 }
 

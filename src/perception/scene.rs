@@ -171,7 +171,7 @@ impl Scene {
 
     /// Resolve models, cells and stacks into true poses and reject impossible scenes.
     pub fn validate(&self, db: &ModelDb) -> Result<Vec<Placed>> {
-        if !(1..=MAX_CELLS).contains(&self.grid.cols) || !(1..=MAX_CELLS).contains(&self.grid.rows) || !(self.grid.cell.is_finite() && self.grid.cell > 0.0) {
+        if !(1..=MAX_CELLS).contains(&self.grid.cols) || !(1..=MAX_CELLS).contains(&self.grid.rows) || !self.grid.cell.is_finite() || self.grid.cell <= 0.0 {
             return Err(PerceptionError::invalid(format!("grid needs 1 ≤ cols, rows ≤ {MAX_CELLS} and a finite cell > 0")));
         }
         if !self.table.iter().all(|v| v.is_finite() && *v > 0.0) {

@@ -82,7 +82,7 @@ impl Perception {
         })?;
         let names = associate(&bu.segments, &scene.task_priors(), &scene.grid);
         let mut objects: Vec<PerceivedObject> = names.into_iter().zip(bu.segments).map(|(name, segment)| PerceivedObject { name, segment }).collect();
-        objects.sort_by(|a, b| natural(&a.name).cmp(&natural(&b.name)));
+        objects.sort_by_key(|a| natural(&a.name));
         let timings = Timings { plane: bu.times.plane_ms, cluster: bu.times.cluster_ms, features: bu.times.features_ms, ..Timings::default() };
         Ok(Perception { db, library, grid: scene.grid, camera: pose, objects, cache: HashMap::new(), queries: 0, cache_hits: 0, timings })
     }

@@ -47,13 +47,13 @@ pub fn parse_diagnostics(stderr: &str, case_file: &str) -> Vec<DiagExpect> {
             let tag = format!("{}: ", level.as_str());
             if let Some(text) = line.strip_prefix(&tag) {
                 out.push(DiagExpect { level, at: None, text: text.to_string() });
-            } else if let Some((loc, text)) = line.split_once(&format!(": {tag}")) {
-                if let Some(mut at) = parse_location(loc) {
-                    if at.file.as_deref() == Some(case_file) {
-                        at.file = None;
-                    }
-                    out.push(DiagExpect { level, at: Some(at), text: text.to_string() });
+            } else if let Some((loc, text)) = line.split_once(&format!(": {tag}"))
+                && let Some(mut at) = parse_location(loc)
+            {
+                if at.file.as_deref() == Some(case_file) {
+                    at.file = None;
                 }
+                out.push(DiagExpect { level, at: Some(at), text: text.to_string() });
             }
         }
     }
