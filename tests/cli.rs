@@ -135,3 +135,30 @@ fn stats_list_every_length_tried() {
     assert!(sum("solve_s") <= v["stats"]["solve_s"].as_f64().unwrap() + 1e-9);
     assert_eq!(sum("conflicts") as u64, v["stats"]["conflicts"].as_u64().unwrap());
 }
+
+/// `solve` makes the search that clingo's incmode makes on `translate --incmode`: the same
+/// choices and conflicts, so `bench cplus` compares pipelines, not search orders. The second
+/// file's range starts at 3, where incmode still solves the shorter lengths.
+#[test]
+fn solve_searches_as_clingo_does_on_the_translation() {
+    let dir = std::env::temp_dir().join(format!("causeway-same-search-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for file in ["encodings/hanoi.cp", "tests/data/hanoi4_from3.cp"] {
+        let (code, out, err) = causeway(&["solve", file, "--format", "json", "--stats"]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let (code, program, err) = causeway(&["translate", file, "--incmode"]);
+        assert_eq!(code, 0, "{err}");
+        let lp = dir.join("program.lp");
+        std::fs::write(&lp, program).unwrap();
+        let (_, app, err) = causeway(&["clingo", lp.to_str().unwrap(), "--project=show", "--warn=none", "--stats"]);
+        let figure = |name: &str| -> u64 {
+            let line = app.lines().find(|l| l.starts_with(name)).unwrap_or_else(|| panic!("no {name} in {app}{err}"));
+            line.split(':').nth(1).and_then(|x| x.split_whitespace().next()).and_then(|x| x.parse().ok()).unwrap()
+        };
+        assert!(figure("Conflicts") > 0, "{file}: a search with no conflicts compares nothing");
+        assert_eq!(v["stats"]["choices"].as_u64().unwrap(), figure("Choices"), "{file}");
+        assert_eq!(v["stats"]["conflicts"].as_u64().unwrap(), figure("Conflicts"), "{file}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
