@@ -442,8 +442,8 @@ fn horizons<C: ControlCtx>(
     // numbered and what the solver has learned, and with it the search; doing the same makes
     // our search the one `clingo` makes on our output.
     let p = program.param.as_str();
-    if imin > 0 {
-        ctl.add("check", &[p], &format!(":- query({p}), {p} < {imin}."))?;
+    if let Some(rule) = below_minimum(p, imin) {
+        ctl.add("check", &[p], &rule)?;
     }
     ctl.add("check", &[p], &format!("#external query({p})."))?;
     let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching };
@@ -469,11 +469,13 @@ fn horizons<C: ControlCtx>(
         run.stats.ground_s += ground_s;
         oracle_error(&oracle)?;
         let timed_out = deadline.is_some_and(|d| Instant::now() >= d);
+        if !timed_out && let Some(l) = query_literal(&ctl, t)? {
+            ctl.assign_external(l, TruthValue::True)?;
+        }
         if t < imin && !timed_out {
-            if let Some(l) = query_literal(&ctl, t)? {
-                ctl.assign_external(l, TruthValue::True)?;
-            }
+            // Fails on `below_minimum`'s constraint at once; made only for incmode's search.
             let s0 = Instant::now();
+            run.solver_calls += 1;
             let mut h = ctl.solve(SolveMode::empty(), &[])?;
             h.get()?;
             ctl = h.close()?;
@@ -481,9 +483,6 @@ fn horizons<C: ControlCtx>(
         }
         if t >= imin && !timed_out {
             run.tried.push(t);
-            if let Some(l) = query_literal(&ctl, t)? {
-                ctl.assign_external(l, TruthValue::True)?;
-            }
             let before = (run.stats.ground_s, run.stats.solve_s, run.stats.choices, run.stats.conflicts);
             let (c, end) = solve_length(ctl, decoder, t, deadline, opts.models, hook, &mut run, program, &oracle)?;
             ctl = c;
@@ -619,6 +618,12 @@ fn solve_length<C: ControlCtx>(
             EnumEnd::Exhausted { sat: s } => return Ok((ctl, LengthEnd::Exhausted { sat: sat || s })),
         }
     }
+}
+
+/// The rule that fails the query below the range's minimum length, as clingo's incmode needs it
+/// (its `imin` only keeps it from stopping there); none for a minimum of 0.
+pub fn below_minimum(param: &str, min: u32) -> Option<String> {
+    (min > 0).then(|| format!(":- query({param}), {param} < {min}."))
 }
 
 fn query_literal<C: ControlCtx>(ctl: &GenericControl<C>, t: u32) -> Result<Option<SolverLiteral>, ClingoError> {
@@ -906,7 +911,7 @@ impl Decoder {
         Decoder { order, rendered: RefCell::new(HashMap::new()) }
     }
 
-    fn render(&self, c: Symbol, v: Symbol) -> Option<(ConstId, String)> {
+    fn render(&self, c: Symbol, v: Symbol) -> Option<Rendered> {
         let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
         let id = self.order.get(&key).copied().unwrap_or(usize::MAX);
         match v.to_string().as_str() {

@@ -3,8 +3,9 @@
 //! Each run is a separate `causeway solve` process (as a user would run it), so the wall time
 //! includes start-up, reading, translation and output, and peak memory is that process's own.
 //! Beside it, clingo alone: the program we emit (`translate --incmode`) run by the clingo
-//! application linked into causeway (`causeway clingo`), also as separate processes, with the
-//! options our pipeline gives clingo, so the overhead of the pipeline is visible.
+//! application linked into causeway (`causeway clingo`), also as separate processes, projecting
+//! onto the shown atoms as our pipeline does (`solve` makes the same search, choice for choice),
+//! so the overhead of the pipeline is visible.
 
 use crate::cli::solve::Format;
 use clap::Args;
@@ -109,23 +110,14 @@ fn print_table(rows: &[serde_json::Value], runs: usize) {
 fn run_once(exe: &Path, suite: &Path, e: &Entry) -> Result<Run, String> {
     let mut cmd = Command::new(exe);
     cmd.arg("solve").args(e.files.iter().map(|f| suite.join(f))).args(["--query", &e.query, "--format", "json"]);
-    cmd.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::null());
-    let start = Instant::now();
-    let child = cmd.spawn().map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
-    let (status, peak_kb) = wait_with_rusage(child.id());
-    let wall_s = start.elapsed().as_secs_f64();
-    let mut out = String::new();
-    if let Some(mut s) = child.stdout {
-        use std::io::Read;
-        let _ = s.read_to_string(&mut out);
+    let m = measure(cmd, exe)?;
+    if m.status != 0 {
+        return Err(format!("{}: causeway solve exited with {}", e.files[0], m.status));
     }
-    if status != 0 {
-        return Err(format!("{}: causeway solve exited with {status}", e.files[0]));
-    }
-    let v: serde_json::Value = serde_json::from_str(&out).map_err(|err| format!("{}: unreadable output: {err}", e.files[0]))?;
+    let v: serde_json::Value = serde_json::from_str(&m.stdout).map_err(|err| format!("{}: unreadable output: {err}", e.files[0]))?;
     Ok(Run {
-        wall_s,
-        peak_mb: peak_kb as f64 / 1024.0,
+        wall_s: m.wall_s,
+        peak_mb: m.peak_mb,
         result: v["result"].as_str().unwrap_or("").to_string(),
         maxstep: v["maxstep"].as_u64().map(|m| m as u32),
     })
@@ -152,17 +144,40 @@ fn emitted_program(exe: &Path, suite: &Path, e: &Entry) -> Result<TempFile, Stri
 fn clingo_alone(exe: &Path, program: &Path, e: &Entry) -> Result<Run, String> {
     let mut cmd = Command::new(exe);
     cmd.arg("clingo").arg(program).args(["--project=show", "--quiet=2", "--warn=none"]);
-    cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
-    let start = Instant::now();
-    let child = cmd.spawn().map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
-    let (status, peak_kb) = wait_with_rusage(child.id());
-    let wall_s = start.elapsed().as_secs_f64();
-    let result = match status {
+    let m = measure(cmd, exe)?;
+    let result = match m.status {
         10 | 30 => "SATISFIABLE",
         20 => "UNSATISFIABLE",
-        _ => return Err(format!("{}: clingo alone exited with {status}", e.files[0])),
+        _ => return Err(format!("{}: clingo alone exited with {}", e.files[0], m.status)),
     };
-    Ok(Run { wall_s, peak_mb: peak_kb as f64 / 1024.0, result: result.into(), maxstep: None })
+    Ok(Run { wall_s: m.wall_s, peak_mb: m.peak_mb, result: result.into(), maxstep: None })
+}
+
+/// A child process run to its end.
+struct Measured {
+    status: i32,
+    wall_s: f64,
+    peak_mb: f64,
+    stdout: String,
+}
+
+/// Run `cmd` to its end, reading its standard output while it runs (a full pipe would stall
+/// the child, and the clock with it).
+fn measure(mut cmd: Command, exe: &Path) -> Result<Measured, String> {
+    cmd.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::null());
+    let start = Instant::now();
+    let mut child = cmd.spawn().map_err(|err| format!("cannot run {}: {err}", exe.display()))?;
+    let reader = child.stdout.take().map(|mut s| {
+        std::thread::spawn(move || {
+            let mut out = String::new();
+            let _ = std::io::Read::read_to_string(&mut s, &mut out);
+            out
+        })
+    });
+    let (status, peak_kb) = wait_with_rusage(child.id());
+    let wall_s = start.elapsed().as_secs_f64();
+    let stdout = reader.and_then(|r| r.join().ok()).unwrap_or_default();
+    Ok(Measured { status, wall_s, peak_mb: peak_kb as f64 / 1024.0, stdout })
 }
 
 /// A file in the temporary folder, removed when dropped.

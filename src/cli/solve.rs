@@ -174,8 +174,8 @@ fn incmode(maxstep: &MaxStep, param: &str) -> String {
     if let Some(b) = max {
         out += &format!("#const imax = {}.\n", b + 1);
     }
-    if min > 0 {
-        out += &format!("#program check({param}).\n:- query({param}), {param} < {min}.\n");
+    if let Some(rule) = crate::solve::below_minimum(param, min) {
+        out += &format!("#program check({param}).\n{rule}\n");
     }
     out
 }
