@@ -6,7 +6,7 @@
 //! `maxstep :: N` tries N only. The only module that talks to clingo: the planning modes reach
 //! it through [`Search`] (per model) and [`Watcher`] (during search, as a propagator).
 
-use crate::cplus::desc::{ConstId, Description, MaxStep};
+use crate::cplus::desc::{ConstId, ConstKind, Description, MaxStep};
 use crate::cplus::translate::Program;
 use crate::oracle::{Oracle, Value};
 use clingo::{
@@ -57,6 +57,10 @@ pub type Action = (String, u32);
 pub struct History {
     pub states: Vec<Vec<String>>,
     pub actions: Vec<Vec<String>>,
+    /// The actions of each transition as CCalc's listing shows them: an action's attributes
+    /// inside its parentheses (`fire(jet1,force(x)=1)`), not beside it. Only the text output
+    /// uses this; tools read the flat `actions`.
+    pub listing: Vec<Vec<String>>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -901,6 +905,9 @@ struct Decoder {
     /// clingo renders symbols through C++ streams, which dominated enumerations of thousands
     /// of plans (filt).
     rendered: RefCell<HashMap<(Symbol, Symbol), Option<Rendered>>>,
+    /// For each attribute (name, arity), the arity of its action, whose arguments the
+    /// attribute's first arguments repeat.
+    attribute_of: HashMap<(String, usize), (String, usize)>,
 }
 
 impl Decoder {
@@ -908,12 +915,63 @@ impl Decoder {
         let order = desc
             .map(|d| d.constants.iter().enumerate().map(|(i, c)| ((c.name.clone(), c.args.len()), i)).collect())
             .unwrap_or_default();
-        Decoder { order, rendered: RefCell::new(HashMap::new()) }
+        let attribute_of = desc
+            .map(|d| {
+                d.constants
+                    .iter()
+                    .filter_map(|c| match c.kind {
+                        ConstKind::Attribute { of } => {
+                            let a = &d.constants[of];
+                            Some(((c.name.clone(), c.args.len()), (a.name.clone(), a.args.len())))
+                        }
+                        _ => None,
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        Decoder { order, rendered: RefCell::new(HashMap::new()), attribute_of }
+    }
+
+    /// An attribute's value as CCalc writes it inside its action: the action's arguments
+    /// dropped from the attribute's, and Prolog's space before a negative number (`z= -2`).
+    fn nested(&self, attr: Symbol, v: Symbol, n: usize) -> Option<String> {
+        let name = attr.name().ok()?;
+        let args = attr.arguments().ok()?;
+        let own: Vec<String> = args[n.min(args.len())..].iter().map(|a| a.to_string()).collect();
+        let term = if own.is_empty() { name.to_string() } else { format!("{name}({})", own.join(",")) };
+        match v.to_string().as_str() {
+            "true" => Some(term),
+            "false" | "none" => None,
+            value if value.starts_with('-') => Some(format!("{term}= {value}")),
+            value => Some(format!("{term}={value}")),
+        }
+    }
+
+    /// The listing of one transition's actions, given its action atoms with their symbols.
+    fn listing(&self, actions: &[(ConstId, Symbol, String)], attributes: &Attributes) -> Vec<String> {
+        if self.attribute_of.is_empty() {
+            return actions.iter().map(|(_, _, shown)| shown.clone()).collect();
+        }
+        actions
+            .iter()
+            .filter(|(_, c, _)| !self.attribute_of.contains_key(&signature(*c)))
+            .map(|(_, c, shown)| {
+                let key = (c.name().unwrap_or("").to_string(), c.arguments().unwrap_or_default());
+                match attributes.get(&key) {
+                    None => shown.clone(),
+                    Some(attrs) => {
+                        let mut attrs = attrs.clone();
+                        attrs.sort();
+                        let inner: Vec<String> = key.1.iter().map(|a| a.to_string()).chain(attrs.into_iter().map(|(_, s)| s)).collect();
+                        format!("{}({})", key.0, inner.join(","))
+                    }
+                }
+            })
+            .collect()
     }
 
     fn render(&self, c: Symbol, v: Symbol) -> Option<Rendered> {
-        let key = (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0));
-        let id = self.order.get(&key).copied().unwrap_or(usize::MAX);
+        let id = self.order.get(&signature(c)).copied().unwrap_or(usize::MAX);
         match v.to_string().as_str() {
             "true" => Some((id, c.to_string())),
             "false" | "none" => None,
@@ -924,24 +982,43 @@ impl Decoder {
     fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
         let n = horizon as usize;
         let mut states: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n + 1];
-        let mut actions: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n];
+        let mut actions: Vec<Vec<(ConstId, Symbol, String)>> = vec![Vec::new(); n];
+        let mut attributes: Vec<Attributes> = vec![HashMap::new(); n];
         let mut rendered = self.rendered.borrow_mut();
         for s in symbols {
             let (Ok(name), Ok(args)) = (s.name(), s.arguments()) else { continue };
-            let (slot, c, v) = match (name, args.as_slice()) {
-                ("h", [c, v, t]) => match t.number() {
-                    Ok(t) if (t as usize) <= n => (&mut states[t as usize], *c, *v),
-                    _ => continue,
-                },
-                ("o", [c, v, t]) => match t.number() {
-                    Ok(t) if (t as usize) < n => (&mut actions[t as usize], *c, *v),
-                    _ => continue,
-                },
-                ("r", [c, v]) => (&mut states[0], *c, *v),
-                _ => continue,
-            };
-            if let Some(atom) = rendered.entry((c, v)).or_insert_with(|| self.render(c, v)) {
-                slot.push(atom.clone());
+            match (name, args.as_slice()) {
+                ("h", [c, v, t]) => {
+                    let Ok(t) = t.number() else { continue };
+                    if t as usize <= n
+                        && let Some(atom) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v))
+                    {
+                        states[t as usize].push(atom.clone());
+                    }
+                }
+                ("r", [c, v]) => {
+                    if let Some(atom) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v)) {
+                        states[0].push(atom.clone());
+                    }
+                }
+                ("o", [c, v, t]) => {
+                    let Ok(t) = t.number() else { continue };
+                    let t = t as usize;
+                    if t >= n {
+                        continue;
+                    }
+                    let Some((id, shown)) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v)).clone() else { continue };
+                    if !self.attribute_of.is_empty()
+                        && let Some((action, arity)) = self.attribute_of.get(&signature(*c))
+                        && let Some(nested) = self.nested(*c, *v, *arity)
+                    {
+                        let args = c.arguments().unwrap_or_default();
+                        let owner = (action.clone(), args[..(*arity).min(args.len())].to_vec());
+                        attributes[t].entry(owner).or_default().push((id, nested));
+                    }
+                    actions[t].push((id, *c, shown));
+                }
+                _ => {}
             }
         }
         let render = |v: Vec<Vec<(ConstId, String)>>| -> Vec<Vec<String>> {
@@ -952,7 +1029,12 @@ impl Decoder {
                 })
                 .collect()
         };
-        History { states: render(states), actions: render(actions) }
+        for xs in &mut actions {
+            xs.sort_by(|a, b| (a.0, &a.2).cmp(&(b.0, &b.2)));
+        }
+        let listing = actions.iter().zip(&attributes).map(|(xs, attrs)| self.listing(xs, attrs)).collect();
+        let actions = actions.into_iter().map(|xs| xs.into_iter().map(|(_, _, s)| s).collect()).collect();
+        History { states: render(states), actions, listing }
     }
 }
 
@@ -998,6 +1080,14 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
 
 /// A (constant, value) pair as the decoder prints it, under the constant it belongs to.
 type Rendered = (ConstId, String);
+
+/// A constant's name and arity, as the description declares it.
+fn signature(c: Symbol) -> (String, usize) {
+    (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0))
+}
+
+/// The attribute values of one transition, keyed by their action's name and arguments.
+type Attributes = HashMap<(String, Vec<Symbol>), Vec<Rendered>>;
 
 /// A weight rule as the observer sees it: choice, head atoms, lower bound, weighted literals.
 type WeightRule = (bool, Vec<u32>, i32, Vec<(i32, i32)>);

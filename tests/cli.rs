@@ -34,6 +34,20 @@ fn text_answer_lists_failed_lengths_like_ccalc() {
 }
 
 #[test]
+fn text_answer_lists_attributes_inside_their_action_like_ccalc() {
+    let (code, out, err) = causeway(&["solve", "tests/cplus/delivery.cp"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("ACTIONS:  carry(x,dest=b)\n"), "{out}");
+    // No arguments of its own, and Prolog's space before a negative number.
+    let (_, out, _) = causeway(&["solve", "tests/data/attributes.cp"]);
+    assert!(out.contains("ACTIONS:  shift(amount= -2)\n"), "{out}");
+    // Tools read the flat atoms.
+    let (_, out, _) = causeway(&["solve", "tests/data/attributes.cp", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["models"][0]["actions"][0], serde_json::json!(["shift", "amount=-2"]));
+}
+
+#[test]
 fn exact_maxstep_means_exactly_that_many_steps() {
     let (code, out, _) = causeway(&["solve", "encodings/blocks.cp", "--maxstep", "3", "--format", "json"]);
     assert_eq!(code, 0);

@@ -303,7 +303,7 @@ fn print_text(label: &str, a: &Answer, stats: bool) {
         println!("\nSolution {}:\n", i + 1);
         for (t, state) in m.states.iter().enumerate() {
             println!("{t}:  {}\n", state.join("  "));
-            if let Some(acts) = m.actions.get(t) {
+            if let Some(acts) = m.listing.get(t) {
                 println!("ACTIONS:  {}\n", acts.join("  "));
             }
         }

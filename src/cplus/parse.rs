@@ -60,7 +60,7 @@ pub fn parse_file(file: FileId, text: &str, diags: &mut Diagnostics) -> Vec<Stmt
     let pairs = match Grammar::parse(Rule::file, text) {
         Ok(mut p) => p.next().expect("file rule").into_inner(),
         Err(e) => {
-            diags.push(b.syntax_error(e));
+            diags.push(b.syntax_error(e, text));
             return Vec::new();
         }
     };
@@ -107,24 +107,32 @@ impl Builder {
         }
         let sub = Builder { file: self.file, offset: span.lo as usize };
         match Grammar::parse(Rule::statement_only, fragment) {
-            Err(e) => diags.push(sub.syntax_error(e)),
+            Err(e) => diags.push(sub.syntax_error(e, fragment)),
             Ok(_) => diags.error(span, "statement could not be read here"),
         }
     }
 
-    fn syntax_error(&self, e: pest::error::Error<Rule>) -> Diagnostic {
+    /// `text` is what was parsed, to name a keyword found where a name was expected.
+    fn syntax_error(&self, e: pest::error::Error<Rule>, text: &str) -> Diagnostic {
         use pest::error::{ErrorVariant, InputLocation};
         let (lo, hi) = match e.location {
             InputLocation::Pos(p) => (p, p + 1),
             InputLocation::Span((a, b)) => (a, b),
         };
-        let expected = match &e.variant {
-            ErrorVariant::ParsingError { positives, .. } => describe_expected(positives),
-            ErrorVariant::CustomError { message } => message.clone(),
+        let (expected, wants_name) = match &e.variant {
+            ErrorVariant::ParsingError { positives, .. } => {
+                (describe_expected(positives), positives.iter().any(|r| matches!(r, Rule::ident | Rule::sort_name)))
+            }
+            ErrorVariant::CustomError { message } => (message.clone(), false),
+        };
+        let word: String = text.get(lo..).unwrap_or("").chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+        let message = if wants_name && Grammar::parse(Rule::keyword, &word).is_ok_and(|p| p.as_str() == word) {
+            format!("syntax error: `{word}` is a keyword of the language and cannot be a name")
+        } else {
+            "syntax error".to_string()
         };
         let hi = hi.max(lo + 1);
-        Diagnostic::error(Span::new(self.file, lo + self.offset, hi + self.offset), "syntax error")
-            .with_label(format!("expected {expected}"))
+        Diagnostic::error(Span::new(self.file, lo + self.offset, hi + self.offset), message).with_label(format!("expected {expected}"))
     }
 
     fn statement(&self, p: Pair<Rule>) -> Result<Stmt> {
