@@ -897,7 +897,7 @@ fn statistics_tree(s: &clingo::Statistics, key: u64, depth: usize) -> Option<ser
 }
 
 /// Turns model symbols back into C+ atoms: a constant whose value is `true` prints by name,
-/// `false` and `none` not at all, anything else as `c=v`.
+/// `false` and `none` not at all, anything else as `c=v` ([`with_value`]).
 struct Decoder {
     /// Declaration order of the constants, for printing; unknown constants sort last.
     order: HashMap<(String, usize), ConstId>,
@@ -905,8 +905,8 @@ struct Decoder {
     /// clingo renders symbols through C++ streams, which dominated enumerations of thousands
     /// of plans (filt).
     rendered: RefCell<HashMap<(Symbol, Symbol), Option<Rendered>>>,
-    /// For each attribute (name, arity), the arity of its action, whose arguments the
-    /// attribute's first arguments repeat.
+    /// For each attribute (name, arity), its action's name and arity: the attribute's first
+    /// arguments repeat the action's.
     attribute_of: HashMap<(String, usize), (String, usize)>,
 }
 
@@ -939,12 +939,7 @@ impl Decoder {
         let args = attr.arguments().ok()?;
         let own: Vec<String> = args[n.min(args.len())..].iter().map(|a| a.to_string()).collect();
         let term = if own.is_empty() { name.to_string() } else { format!("{name}({})", own.join(",")) };
-        match v.to_string().as_str() {
-            "true" => Some(term),
-            "false" | "none" => None,
-            value if value.starts_with('-') => Some(format!("{term}= {value}")),
-            value => Some(format!("{term}={value}")),
-        }
+        with_value(term, v, true)
     }
 
     /// The listing of one transition's actions, given its action atoms with their symbols.
@@ -972,11 +967,7 @@ impl Decoder {
 
     fn render(&self, c: Symbol, v: Symbol) -> Option<Rendered> {
         let id = self.order.get(&signature(c)).copied().unwrap_or(usize::MAX);
-        match v.to_string().as_str() {
-            "true" => Some((id, c.to_string())),
-            "false" | "none" => None,
-            value => Some((id, format!("{c}={value}"))),
-        }
+        with_value(c.to_string(), v, false).map(|shown| (id, shown))
     }
 
     fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
@@ -1080,6 +1071,17 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
 
 /// A (constant, value) pair as the decoder prints it, under the constant it belongs to.
 type Rendered = (ConstId, String);
+
+/// A constant's term with its value, as CCalc shows it: a true Boolean by name, false and
+/// `none` not at all. Inside an action, Prolog writes a space before a negative value.
+fn with_value(term: String, v: Symbol, nested: bool) -> Option<String> {
+    match v.to_string().as_str() {
+        "true" => Some(term),
+        "false" | "none" => None,
+        value if nested && value.starts_with('-') => Some(format!("{term}= {value}")),
+        value => Some(format!("{term}={value}")),
+    }
+}
 
 /// A constant's name and arity, as the description declares it.
 fn signature(c: Symbol) -> (String, usize) {
