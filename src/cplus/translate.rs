@@ -467,6 +467,17 @@ impl Translator<'_> {
             return Some(Placement::Dynamic);
         }
         if head_action || cond_action {
+            if !head_action && head_const.is_some() {
+                // Neither a static law (whose `if` part mentions no actions) nor a dynamic one.
+                // Read as a causal rule it would cause a state's fluent from the actions that
+                // start there, which no incremental part can ground: the state is complete
+                // before those actions exist.
+                self.diags.error(
+                    law.span,
+                    "the head is a fluent or rigid constant but the `if` part mentions actions; a fluent can depend on actions only through `after` (`caused F after A`, `A causes F`)",
+                );
+                return None;
+            }
             return Some(Placement::Action);
         }
         let head_rigid = head_const.is_none_or(|c| c.is_rigid());
