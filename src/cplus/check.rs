@@ -770,6 +770,18 @@ impl<'a> Checker<'a> {
         });
     }
 
+    /// A history of length n has actions at 0..n-1 only, so an action stamped `maxstep` would
+    /// be an atom that does not exist (and the item silently true or false).
+    fn no_action_at_maxstep(&mut self, action: Option<ConstId>, span: Span) -> Option<()> {
+        let Some(id) = action else { return Some(()) };
+        let name = &self.desc.constants[id].name;
+        self.diags.push(
+            Diagnostic::error(span, format!("`{name}` is an action, and no action starts at `maxstep`, the last state"))
+                .with_help("the last actions of a history are at `maxstep-1:`"),
+        );
+        None
+    }
+
     fn mentions_time_dependent(&self, f: &Formula) -> bool {
         let mut found = false;
         visit_atoms(f, &mut |c| found |= !self.desc.constants[c].is_rigid());
@@ -803,7 +815,13 @@ impl<'a> Checker<'a> {
                         return None;
                     }
                     let t = self.term(a, None, sc)?;
-                    Some(Formula::At(t, Box::new(self.formula(b, sc)?)))
+                    let f = self.formula(b, sc)?;
+                    if t == Term::Maxstep {
+                        let mut action = None;
+                        actions_under_stamp(&f, &self.desc, &mut action);
+                        self.no_action_at_maxstep(action, span)?;
+                    }
+                    Some(Formula::At(t, Box::new(f)))
                 }
                 op if op.is_comparison() => self.comparison(*op, a, b, sc),
                 _ => {
@@ -1049,7 +1067,13 @@ impl<'a> Checker<'a> {
             }
             ExprKind::Bin(BinOp::Stamp, time, inner) if sc.allow_stamps => {
                 let time = self.term(time, None, sc)?;
-                Term::At(Box::new(time), Box::new(self.term(inner, expected, sc)?))
+                let inner = self.term(inner, expected, sc)?;
+                if time == Term::Maxstep {
+                    let mut action = None;
+                    actions_in_term(&inner, &self.desc, &mut action);
+                    self.no_action_at_maxstep(action, span)?;
+                }
+                Term::At(Box::new(time), Box::new(inner))
             }
             ExprKind::Param(k) => {
                 self.diags.error(span, format!("`#{k}` outside a macro body"));
@@ -1187,6 +1211,47 @@ pub fn visit_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
         Formula::Quant { body, .. } => visit_atoms(body, g),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| visit_atoms(x, g)),
         Formula::True | Formula::False => {}
+    }
+}
+
+/// The first action `f` mentions under its own time stamp: nested stamps are not looked into.
+fn actions_under_stamp(f: &Formula, desc: &Description, found: &mut Option<ConstId>) {
+    match f {
+        Formula::Atom(c, v) => {
+            if desc.constants[c.id].is_action() {
+                found.get_or_insert(c.id);
+            }
+            c.args.iter().chain([v]).for_each(|t| actions_in_term(t, desc, found));
+        }
+        Formula::VarAtom { proxy, value, .. } => {
+            if desc.constants[*proxy].is_action() {
+                found.get_or_insert(*proxy);
+            }
+            actions_in_term(value, desc, found);
+        }
+        Formula::Cmp(_, a, b) => [a, b].into_iter().for_each(|t| actions_in_term(t, desc, found)),
+        Formula::Pred { args, .. } => args.iter().for_each(|t| actions_in_term(t, desc, found)),
+        Formula::InSort(t, _) => actions_in_term(t, desc, found),
+        Formula::Not(x) => actions_under_stamp(x, desc, found),
+        Formula::Quant { body, .. } => actions_under_stamp(body, desc, found),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| actions_under_stamp(x, desc, found)),
+        Formula::At(..) | Formula::True | Formula::False => {}
+    }
+}
+
+/// [`actions_under_stamp`] for a term.
+fn actions_in_term(t: &Term, desc: &Description, found: &mut Option<ConstId>) {
+    match t {
+        Term::Const(c) => {
+            if desc.constants[c.id].is_action() {
+                found.get_or_insert(c.id);
+            }
+            c.args.iter().for_each(|a| actions_in_term(a, desc, found));
+        }
+        Term::Obj(_, args) => args.iter().for_each(|a| actions_in_term(a, desc, found)),
+        Term::Arith(_, a, b) => [a, b].into_iter().for_each(|x| actions_in_term(x, desc, found)),
+        Term::Neg(a) | Term::Abs(a) => actions_in_term(a, desc, found),
+        Term::At(..) | Term::Var(_) | Term::Int(_) | Term::Maxstep => {}
     }
 }
 
