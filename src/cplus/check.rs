@@ -818,7 +818,7 @@ impl<'a> Checker<'a> {
                     let f = self.formula(b, sc)?;
                     if t == Term::Maxstep {
                         let mut action = None;
-                        actions_under_stamp(&f, &self.desc, &mut action);
+                        walk_atoms(&f, &mut |c| if self.desc.constants[c].is_action() { action.get_or_insert(c); }, false);
                         self.no_action_at_maxstep(action, span)?;
                     }
                     Some(Formula::At(t, Box::new(f)))
@@ -1070,7 +1070,7 @@ impl<'a> Checker<'a> {
                 let inner = self.term(inner, expected, sc)?;
                 if time == Term::Maxstep {
                     let mut action = None;
-                    actions_in_term(&inner, &self.desc, &mut action);
+                    walk_term_atoms(&inner, &mut |c| if self.desc.constants[c].is_action() { action.get_or_insert(c); }, false);
                     self.no_action_at_maxstep(action, span)?;
                 }
                 Term::At(Box::new(time), Box::new(inner))
@@ -1172,25 +1172,34 @@ pub fn ground_value(t: &Term) -> Option<Value> {
 
 /// Calls `f` with the constant of every atom in the formula, including nested value constants.
 pub fn visit_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
-    fn term(t: &Term, g: &mut impl FnMut(ConstId)) {
-        match t {
-            Term::Const(c) => {
-                g(c.id);
-                c.args.iter().for_each(|a| term(a, g));
-            }
-            Term::Obj(_, args) => args.iter().for_each(|a| term(a, g)),
-            Term::Arith(_, a, b) => {
-                term(a, g);
-                term(b, g);
-            }
-            Term::Neg(a) | Term::Abs(a) => term(a, g),
-            Term::At(a, b) => {
-                term(a, g);
-                term(b, g);
-            }
-            _ => {}
+    walk_atoms(f, g, true);
+}
+
+/// [`walk_atoms`] for a term.
+fn walk_term_atoms(t: &Term, g: &mut impl FnMut(ConstId), into_stamps: bool) {
+    match t {
+        Term::Const(c) => {
+            g(c.id);
+            c.args.iter().for_each(|a| walk_term_atoms(a, g, into_stamps));
         }
+        Term::Obj(_, args) => args.iter().for_each(|a| walk_term_atoms(a, g, into_stamps)),
+        Term::Arith(_, a, b) => {
+            walk_term_atoms(a, g, into_stamps);
+            walk_term_atoms(b, g, into_stamps);
+        }
+        Term::Neg(a) | Term::Abs(a) => walk_term_atoms(a, g, into_stamps),
+        Term::At(a, b) if into_stamps => {
+            walk_term_atoms(a, g, into_stamps);
+            walk_term_atoms(b, g, into_stamps);
+        }
+        _ => {}
     }
+}
+
+/// [`visit_atoms`], or with `into_stamps` false only the atoms under the formula's own time:
+/// nested stamps `k: F` and `(k: c)` are not looked into.
+fn walk_atoms(f: &Formula, g: &mut impl FnMut(ConstId), into_stamps: bool) {
+    let term = |t: &Term, g: &mut _| walk_term_atoms(t, g, into_stamps);
     match f {
         Formula::VarAtom { proxy, value, .. } => {
             g(*proxy);
@@ -1207,51 +1216,11 @@ pub fn visit_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
         }
         Formula::Pred { args, .. } => args.iter().for_each(|a| term(a, g)),
         Formula::InSort(t, _) => term(t, g),
-        Formula::Not(x) | Formula::At(_, x) => visit_atoms(x, g),
-        Formula::Quant { body, .. } => visit_atoms(body, g),
-        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| visit_atoms(x, g)),
+        Formula::At(_, x) if !into_stamps => {}
+        Formula::Not(x) | Formula::At(_, x) => walk_atoms(x, g, into_stamps),
+        Formula::Quant { body, .. } => walk_atoms(body, g, into_stamps),
+        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| walk_atoms(x, g, into_stamps)),
         Formula::True | Formula::False => {}
-    }
-}
-
-/// The first action `f` mentions under its own time stamp: nested stamps are not looked into.
-fn actions_under_stamp(f: &Formula, desc: &Description, found: &mut Option<ConstId>) {
-    match f {
-        Formula::Atom(c, v) => {
-            if desc.constants[c.id].is_action() {
-                found.get_or_insert(c.id);
-            }
-            c.args.iter().chain([v]).for_each(|t| actions_in_term(t, desc, found));
-        }
-        Formula::VarAtom { proxy, value, .. } => {
-            if desc.constants[*proxy].is_action() {
-                found.get_or_insert(*proxy);
-            }
-            actions_in_term(value, desc, found);
-        }
-        Formula::Cmp(_, a, b) => [a, b].into_iter().for_each(|t| actions_in_term(t, desc, found)),
-        Formula::Pred { args, .. } => args.iter().for_each(|t| actions_in_term(t, desc, found)),
-        Formula::InSort(t, _) => actions_in_term(t, desc, found),
-        Formula::Not(x) => actions_under_stamp(x, desc, found),
-        Formula::Quant { body, .. } => actions_under_stamp(body, desc, found),
-        Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| actions_under_stamp(x, desc, found)),
-        Formula::At(..) | Formula::True | Formula::False => {}
-    }
-}
-
-/// [`actions_under_stamp`] for a term.
-fn actions_in_term(t: &Term, desc: &Description, found: &mut Option<ConstId>) {
-    match t {
-        Term::Const(c) => {
-            if desc.constants[c.id].is_action() {
-                found.get_or_insert(c.id);
-            }
-            c.args.iter().for_each(|a| actions_in_term(a, desc, found));
-        }
-        Term::Obj(_, args) => args.iter().for_each(|a| actions_in_term(a, desc, found)),
-        Term::Arith(_, a, b) => [a, b].into_iter().for_each(|x| actions_in_term(x, desc, found)),
-        Term::Neg(a) | Term::Abs(a) => actions_in_term(a, desc, found),
-        Term::At(..) | Term::Var(_) | Term::Int(_) | Term::Maxstep => {}
     }
 }
 
