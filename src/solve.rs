@@ -904,7 +904,7 @@ struct Decoder {
     /// Each (constant, value) pair rendered once: the same atoms recur in every model, and
     /// clingo renders symbols through C++ streams, which dominated enumerations of thousands
     /// of plans (filt).
-    rendered: RefCell<HashMap<(Symbol, Symbol), Option<Rendered>>>,
+    rendered: RefCell<Rendering>,
     /// For each attribute (name, arity), its action's name and arity: the attribute's first
     /// arguments repeat the action's.
     attribute_of: HashMap<(String, usize), (String, usize)>,
@@ -932,100 +932,73 @@ impl Decoder {
         Decoder { order, rendered: RefCell::new(HashMap::new()), attribute_of }
     }
 
-    /// An attribute's value as CCalc writes it inside its action: the action's arguments
-    /// dropped from the attribute's, and Prolog's space before a negative number (`z= -2`).
-    fn nested(&self, attr: Symbol, v: Symbol, n: usize) -> Option<String> {
-        let name = attr.name().ok()?;
-        let args = attr.arguments().ok()?;
-        let own: Vec<String> = args[n.min(args.len())..].iter().map(|a| a.to_string()).collect();
-        let term = if own.is_empty() { name.to_string() } else { format!("{name}({})", own.join(",")) };
-        with_value(term, v, true)
+    fn render(&self, c: Symbol, v: Symbol) -> Option<Rc<Shown>> {
+        let id = self.order.get(&signature(c)).copied().unwrap_or(usize::MAX);
+        let text = with_value(c.to_string(), v, false)?;
+        let in_action = self.attribute_of.get(&signature(c)).and_then(|&(ref action, n)| {
+            // CCalc drops the action's arguments from the attribute's.
+            let (name, args) = (c.name().ok()?, c.arguments().ok()?);
+            let (of, own) = args.split_at(n.min(args.len()));
+            let own: Vec<String> = own.iter().map(|a| a.to_string()).collect();
+            let term = if own.is_empty() { name.to_string() } else { format!("{name}({})", own.join(",")) };
+            Some((Symbol::create_function(action, of, true).ok()?, with_value(term, v, true)?))
+        });
+        Some(Rc::new(Shown { id, symbol: c, text, in_action }))
     }
 
-    /// The listing of one transition's actions, given its action atoms with their symbols.
-    fn listing(&self, actions: &[(ConstId, Symbol, String)], attributes: &Attributes) -> Vec<String> {
-        if self.attribute_of.is_empty() {
-            return actions.iter().map(|(_, _, shown)| shown.clone()).collect();
+    /// The listing of one transition's actions: each attribute inside its action.
+    fn listing(actions: &[Rc<Shown>]) -> Vec<String> {
+        let mut attributes: HashMap<Symbol, Vec<&str>> = HashMap::new();
+        for a in actions {
+            if let Some((action, text)) = &a.in_action {
+                attributes.entry(*action).or_default().push(text);
+            }
         }
         actions
             .iter()
-            .filter(|(_, c, _)| !self.attribute_of.contains_key(&signature(*c)))
-            .map(|(_, c, shown)| {
-                let key = (c.name().unwrap_or("").to_string(), c.arguments().unwrap_or_default());
-                match attributes.get(&key) {
-                    None => shown.clone(),
-                    Some(attrs) => {
-                        let mut attrs = attrs.clone();
-                        attrs.sort();
-                        let inner: Vec<String> = key.1.iter().map(|a| a.to_string()).chain(attrs.into_iter().map(|(_, s)| s)).collect();
-                        format!("{}({})", key.0, inner.join(","))
-                    }
+            .filter(|a| a.in_action.is_none())
+            .map(|a| {
+                // In the order of `actions`, which is sorted.
+                let Some(attrs) = attributes.get(&a.symbol) else { return a.text.clone() };
+                let inner = attrs.join(",");
+                // A true Boolean action prints as its term: `buy(newspaper)` or `shift`.
+                match a.text.strip_suffix(')') {
+                    Some(open) => format!("{open},{inner})"),
+                    None => format!("{}({inner})", a.text),
                 }
             })
             .collect()
     }
 
-    fn render(&self, c: Symbol, v: Symbol) -> Option<Rendered> {
-        let id = self.order.get(&signature(c)).copied().unwrap_or(usize::MAX);
-        with_value(c.to_string(), v, false).map(|shown| (id, shown))
-    }
-
     fn history(&self, symbols: &[Symbol], horizon: u32) -> History {
         let n = horizon as usize;
-        let mut states: Vec<Vec<(ConstId, String)>> = vec![Vec::new(); n + 1];
-        let mut actions: Vec<Vec<(ConstId, Symbol, String)>> = vec![Vec::new(); n];
-        let mut attributes: Vec<Attributes> = vec![HashMap::new(); n];
         let mut rendered = self.rendered.borrow_mut();
+        let mut states: Vec<Vec<Rc<Shown>>> = vec![Vec::new(); n + 1];
+        let mut actions: Vec<Vec<Rc<Shown>>> = vec![Vec::new(); n];
         for s in symbols {
             let (Ok(name), Ok(args)) = (s.name(), s.arguments()) else { continue };
-            match (name, args.as_slice()) {
-                ("h", [c, v, t]) => {
-                    let Ok(t) = t.number() else { continue };
-                    if t as usize <= n
-                        && let Some(atom) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v))
-                    {
-                        states[t as usize].push(atom.clone());
-                    }
-                }
-                ("r", [c, v]) => {
-                    if let Some(atom) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v)) {
-                        states[0].push(atom.clone());
-                    }
-                }
-                ("o", [c, v, t]) => {
-                    let Ok(t) = t.number() else { continue };
-                    let t = t as usize;
-                    if t >= n {
-                        continue;
-                    }
-                    let Some((id, shown)) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v)).clone() else { continue };
-                    if !self.attribute_of.is_empty()
-                        && let Some((action, arity)) = self.attribute_of.get(&signature(*c))
-                        && let Some(nested) = self.nested(*c, *v, *arity)
-                    {
-                        let args = c.arguments().unwrap_or_default();
-                        let owner = (action.clone(), args[..(*arity).min(args.len())].to_vec());
-                        attributes[t].entry(owner).or_default().push((id, nested));
-                    }
-                    actions[t].push((id, *c, shown));
-                }
-                _ => {}
+            let (slot, c, v) = match (name, args.as_slice()) {
+                ("h", [c, v, t]) => match t.number() {
+                    Ok(t) if (t as usize) <= n => (&mut states[t as usize], c, v),
+                    _ => continue,
+                },
+                ("o", [c, v, t]) => match t.number() {
+                    Ok(t) if (t as usize) < n => (&mut actions[t as usize], c, v),
+                    _ => continue,
+                },
+                ("r", [c, v]) => (&mut states[0], c, v),
+                _ => continue,
+            };
+            if let Some(shown) = rendered.entry((*c, *v)).or_insert_with(|| self.render(*c, *v)) {
+                slot.push(shown.clone());
             }
         }
-        let render = |v: Vec<Vec<(ConstId, String)>>| -> Vec<Vec<String>> {
-            v.into_iter()
-                .map(|mut xs| {
-                    xs.sort();
-                    xs.into_iter().map(|(_, s)| s).collect()
-                })
-                .collect()
-        };
-        for xs in &mut actions {
-            xs.sort_by(|a, b| (a.0, &a.2).cmp(&(b.0, &b.2)));
+        let texts = |xs: &[Rc<Shown>]| xs.iter().map(|a| a.text.clone()).collect::<Vec<_>>();
+        for xs in states.iter_mut().chain(actions.iter_mut()) {
+            xs.sort_by(|a, b| (a.id, &a.text).cmp(&(b.id, &b.text)));
         }
-        let listing = actions.iter().zip(&attributes).map(|(xs, attrs)| self.listing(xs, attrs)).collect();
-        let actions = actions.into_iter().map(|xs| xs.into_iter().map(|(_, _, s)| s).collect()).collect();
-        History { states: render(states), actions, listing }
+        let listing = actions.iter().map(|xs| Self::listing(xs)).collect();
+        History { states: states.iter().map(|xs| texts(xs)).collect(), actions: actions.iter().map(|xs| texts(xs)).collect(), listing }
     }
 }
 
@@ -1069,8 +1042,17 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     Ok(out)
 }
 
-/// A (constant, value) pair as the decoder prints it, under the constant it belongs to.
-type Rendered = (ConstId, String);
+/// Each (constant, value) pair as the decoder printed it first; `None` for one not printed.
+type Rendering = HashMap<(Symbol, Symbol), Option<Rc<Shown>>>;
+
+/// A (constant, value) pair as the decoder prints it, under the constant it belongs to; for an
+/// attribute also its action's symbol and the text CCalc writes inside that action.
+struct Shown {
+    id: ConstId,
+    symbol: Symbol,
+    text: String,
+    in_action: Option<(Symbol, String)>,
+}
 
 /// A constant's term with its value, as CCalc shows it: a true Boolean by name, false and
 /// `none` not at all. Inside an action, Prolog writes a space before a negative value.
@@ -1087,9 +1069,6 @@ fn with_value(term: String, v: Symbol, nested: bool) -> Option<String> {
 fn signature(c: Symbol) -> (String, usize) {
     (c.name().unwrap_or("").to_string(), c.arguments().map(|a| a.len()).unwrap_or(0))
 }
-
-/// The attribute values of one transition, keyed by their action's name and arguments.
-type Attributes = HashMap<(String, Vec<Symbol>), Vec<Rendered>>;
 
 /// A weight rule as the observer sees it: choice, head atoms, lower bound, weighted literals.
 type WeightRule = (bool, Vec<u32>, i32, Vec<(i32, i32)>);
