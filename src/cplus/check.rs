@@ -772,7 +772,11 @@ impl<'a> Checker<'a> {
 
     /// A history of length n has actions at 0..n-1 only, so an action stamped `maxstep` would
     /// be an atom that does not exist (and the item silently true or false).
-    fn no_action_at_maxstep(&mut self, action: Option<ConstId>, span: Span) -> Option<()> {
+    /// `walk` visits the atoms under the stamp (not inside nested stamps).
+    fn no_action_at_maxstep(&mut self, walk: impl FnOnce(&mut dyn FnMut(ConstId)), span: Span) -> Option<()> {
+        let mut action = None;
+        let constants = &self.desc.constants;
+        walk(&mut |c| if constants[c].is_action() { action.get_or_insert(c); });
         let Some(id) = action else { return Some(()) };
         let name = &self.desc.constants[id].name;
         self.diags.push(
@@ -817,9 +821,7 @@ impl<'a> Checker<'a> {
                     let t = self.term(a, None, sc)?;
                     let f = self.formula(b, sc)?;
                     if t == Term::Maxstep {
-                        let mut action = None;
-                        walk_atoms(&f, &mut |c| if self.desc.constants[c].is_action() { action.get_or_insert(c); }, false);
-                        self.no_action_at_maxstep(action, span)?;
+                        self.no_action_at_maxstep(|mut g| walk_atoms(&f, &mut g, false), span)?;
                     }
                     Some(Formula::At(t, Box::new(f)))
                 }
@@ -1069,9 +1071,7 @@ impl<'a> Checker<'a> {
                 let time = self.term(time, None, sc)?;
                 let inner = self.term(inner, expected, sc)?;
                 if time == Term::Maxstep {
-                    let mut action = None;
-                    walk_term_atoms(&inner, &mut |c| if self.desc.constants[c].is_action() { action.get_or_insert(c); }, false);
-                    self.no_action_at_maxstep(action, span)?;
+                    self.no_action_at_maxstep(|mut g| walk_term_atoms(&inner, &mut g, false), span)?;
                 }
                 Term::At(Box::new(time), Box::new(inner))
             }
