@@ -169,7 +169,11 @@ impl Translator<'_> {
         // Sort facts last: only the domains the rules use need their `none` variants.
         let mut sorts = String::from("% sorts\n");
         self.sort_facts(&mut sorts);
-        let _ = writeln!(sorts, "#show h/3. #show o/3. #show r/2.");
+        // Only the kinds present: clingo reports each shown signature without atoms at every step.
+        let cs = &self.desc.constants;
+        let shown = [("h/3", cs.iter().any(|c| c.is_fluent())), ("o/3", cs.iter().any(|c| c.is_action())), ("r/2", cs.iter().any(|c| c.is_rigid()))];
+        let shown: Vec<String> = shown.iter().filter(|(_, present)| *present).map(|(sig, _)| format!("#show {sig}.")).collect();
+        let _ = writeln!(sorts, "{}", if shown.is_empty() { "#show.".to_string() } else { shown.join(" ") });
         base.insert_str(0, &sorts);
         step.insert_str(0, "sort(step,§). sort(astep,§-1).\n");
         let param = self.horizon_name();

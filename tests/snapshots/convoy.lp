@@ -5,7 +5,7 @@ sort(boolean,(true;false)).
 sort(car,(a;b)).
 sort(lane,(l1;l2)).
 sort(place,0..2).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % inertialFluent lane(car)
 1 { h(lane(X1),V,0) : sort(lane,V) } 1 :- sort(car,X1).
 % inertialFluent pos(car)

@@ -4,7 +4,7 @@ sort(step,0).
 sort(boolean,(true;false)).
 sort(amount,0..4).
 sort(unit,1..2).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % additiveFluent level
 1 { h(level,V,0) : sort(amount,V) } 1.
 % counter.cp:35:1: impossible level=M where abs(M-2)//2 = 1.

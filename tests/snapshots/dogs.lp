@@ -3,7 +3,7 @@
 sort(step,0).
 sort(boolean,(true;false)).
 sort(dog,(rex;fido)).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % simpleFluent fed(dog)
 1 { h(fed(X1),V,0) : sort(boolean,V) } 1 :- sort(dog,X1).
 % inertialFluent wet(dog)

@@ -4,7 +4,7 @@ sort(step,0).
 sort(boolean,(true;false)).
 sort(object,(jack;car)).
 sort(location,(home;work)).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % inertialFluent loc(object)
 1 { h(loc(X1),V,0) : sort(location,V) } 1 :- sort(object,X1).
 % query 0 at going:25:1

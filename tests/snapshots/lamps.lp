@@ -6,7 +6,7 @@ sort(thing,(l1;l2;p)).
 sort(lamp,(l1;l2)).
 sort(plug,(p)).
 sort(num,0..2).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % inertialFluent on(thing)
 1 { h(on(X1),V,0) : sort(boolean,V) } 1 :- sort(thing,X1).
 % lamps.cp:36:1: caused on(p).

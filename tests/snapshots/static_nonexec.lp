@@ -5,7 +5,7 @@ sort(boolean,(true;false)).
 sort(coin,1..4).
 sort(amount,0..6).
 sort(with_none(amount),X) :- sort(amount,X). sort(with_none(amount),none).
-#show h/3. #show o/3. #show r/2.
+#show h/3. #show o/3.
 % static_nonexec.cp:31:1: values ruled out at every step
 impossible(drop(C),true) :- (C\2) = 0, sort(coin,C).
 % static_nonexec.cp:32:1: values ruled out at every step
