@@ -41,6 +41,7 @@ static FORMULA: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
             | Op::infix(int_div, Assoc::Left)
             | Op::infix(div, Assoc::Left)
             | Op::infix(modulo, Assoc::Left))
+        .op(Op::prefix(num_neg))
 });
 
 static ARITH: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
@@ -51,7 +52,7 @@ static ARITH: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
             | Op::infix(int_div, Assoc::Left)
             | Op::infix(div, Assoc::Left)
             | Op::infix(modulo, Assoc::Left))
-        .op(Op::prefix(neg))
+        .op(Op::prefix(num_neg))
 });
 
 /// Parse one file. Statements that parse are returned; problems go to `diags`.

@@ -911,7 +911,8 @@ impl Translator<'_> {
                     BinOp::Sub => "-",
                     BinOp::Mul => "*",
                     BinOp::Div => "/",
-                    _ => "\\",
+                    // clingo's `\` keeps the dividend's sign; Prolog's `mod` (eval.rs) the divisor's.
+                    _ => return format!("((({x}\\{y})+{y})\\{y})"),
                 };
                 format!("({x}{o}{y})")
             }

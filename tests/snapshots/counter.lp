@@ -29,7 +29,7 @@ contrib(level,1,law2,t-1) :- o(bonus,true,t-1).
 % counter.cp:33:1: take decrements level by 1.
 contrib(level,-(1),law3,t-1) :- o(take,true,t-1).
 % counter.cp:34:1: nonexecutable take if level=M where M mod 2 = 1.
- :- o(take,true,t-1), h(level,M,t-1), (M\2) = 1, sort(amount,M).
+ :- o(take,true,t-1), h(level,M,t-1), (((M\2)+2)\2) = 1, sort(amount,M).
 % counter.cp:35:1: impossible level=M where abs(M-2)//2 = 1.
  :- h(level,M,t), (|(M-2)|/2) = 1, sort(amount,M).
 

@@ -7,7 +7,7 @@ sort(amount,0..6).
 sort(with_none(amount),X) :- sort(amount,X). sort(with_none(amount),none).
 #show h/3. #show o/3.
 % static_nonexec.cp:31:1: values ruled out at every step
-impossible(drop(C),true) :- (C\2) = 0, sort(coin,C).
+impossible(drop(C),true) :- (((C\2)+2)\2) = 0, sort(coin,C).
 % static_nonexec.cp:32:1: values ruled out at every step
 impossible(drop(C),false) :- C = 3, sort(coin,C).
 % static_nonexec.cp:33:1: values ruled out at every step
@@ -28,7 +28,7 @@ sort(step,t). sort(astep,t-1).
 { h(total,V,t) } :- h(total,V,t-1).
 :- #count { V : h(total,V,t), sort(amount,V) } != 1.
 % static_nonexec.cp:31:1: nonexecutable drop(C) where C mod 2 = 0.
- :- o(drop(C),true,t-1), (C\2) = 0, sort(coin,C).
+ :- o(drop(C),true,t-1), (((C\2)+2)\2) = 0, sort(coin,C).
 % static_nonexec.cp:32:1: nonexecutable drop(C)=false where C = 3.
  :- o(drop(C),false,t-1), C = 3, sort(coin,C).
 % static_nonexec.cp:33:1: nonexecutable pay=A where A > 3.
