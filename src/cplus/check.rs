@@ -99,6 +99,10 @@ impl<'a> Checker<'a> {
     fn int(&mut self, e: &Expr) -> Option<i64> {
         let max_additive = self.desc.max_additive;
         let v = ground_int(e, &|n| (n == "maxAdditive").then_some(max_additive).flatten());
+        if let Some(msg) = v.and_then(super::eval::out_of_range) {
+            self.diags.error(e.span, msg);
+            return None;
+        }
         if v.is_none() {
             // Name the identifier that has no value: usually a macro or `maxAdditive` that the
             // including file was meant to define.

@@ -4,6 +4,15 @@
 
 use super::syntax::{BinOp, Expr, ExprKind};
 
+/// The largest magnitude of an integer in a description. clingo's numbers are 32-bit, and an
+/// interval ending at `i32::MAX` never ends; beyond that, values would wrap around silently.
+pub const INT_LIMIT: i64 = i32::MAX as i64 - 1;
+
+/// The error for an integer beyond [`INT_LIMIT`], or `None` if it is within.
+pub fn out_of_range(n: i64) -> Option<String> {
+    (n.abs() > INT_LIMIT).then(|| format!("integer {n} is out of range: clingo's numbers lie within ±{INT_LIMIT}"))
+}
+
 /// The value of a ground integer expression; `names` resolves identifiers such as `maxAdditive`.
 pub fn ground_int(e: &Expr, names: &dyn Fn(&str) -> Option<i64>) -> Option<i64> {
     match &e.kind {

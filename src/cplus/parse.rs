@@ -519,9 +519,13 @@ impl Builder {
     fn primary(&self, p: Pair<Rule>) -> Result<Expr> {
         let span = self.span(&p);
         let kind = match p.as_rule() {
-            Rule::integer => ExprKind::Int(
-                p.as_str().parse().map_err(|_| Diagnostic::error(span, "integer out of range"))?,
-            ),
+            Rule::integer => {
+                let n: i64 = p.as_str().parse().unwrap_or(i64::MAX);
+                if let Some(msg) = super::eval::out_of_range(n) {
+                    return Err(Diagnostic::error(span, msg.replace(&n.to_string(), p.as_str())));
+                }
+                ExprKind::Int(n)
+            }
             Rule::variable => ExprKind::Var(p.as_str().to_string()),
             Rule::ident => ExprKind::Ident(p.as_str().to_string()),
             Rule::param => ExprKind::Param(p.as_str()[1..].parse().unwrap_or(0)),
