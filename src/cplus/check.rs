@@ -1179,6 +1179,11 @@ pub fn visit_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
     walk_atoms(f, g, true);
 }
 
+/// [`visit_atoms`], but not inside nested stamps `k: F`, `(k: c)`: the atoms at the formula's own time.
+pub fn visit_own_atoms(f: &Formula, g: &mut impl FnMut(ConstId)) {
+    walk_atoms(f, g, false);
+}
+
 /// [`walk_atoms`] for a term.
 fn walk_term_atoms(t: &Term, g: &mut impl FnMut(ConstId), into_stamps: bool) {
     match t {

@@ -601,6 +601,32 @@ impl Translator<'_> {
 
     // ------------------------------------------------------------------ formulas
 
+    /// Comparisons that hold when the stamp `t` (ASP text `state`) of `k: x` lies within the
+    /// history: 0..horizon, or 0..horizon-1 when `x` mentions actions. A formula stamped outside
+    /// is false, whatever its polarity (`T: c\=v` with T past the horizon must not hold
+    /// vacuously through a missing atom). Empty where the stamp is always within: `0` and
+    /// `maxstep` for states, rigid-only formulas, and numeric stamps, whose items the query
+    /// guards as a whole (an item stamped past the horizon fails).
+    fn stamp_range(&self, t: &Term, x: &Formula, state: &str, times: &Times) -> Vec<String> {
+        let (mut actions, mut fluents) = (false, false);
+        super::check::visit_own_atoms(x, &mut |c| {
+            let k = &self.desc.constants[c];
+            actions |= k.is_action();
+            fluents |= k.is_fluent();
+        });
+        let within = match t {
+            Term::Int(k) => *k >= 0,
+            Term::Maxstep => !actions,
+            _ => false,
+        };
+        if within || !(actions || fluents) {
+            return Vec::new();
+        }
+        let horizon = &times.horizon;
+        let upper = if actions { format!("{state} < {horizon}") } else { format!("{state} <= {horizon}") };
+        if *t == Term::Maxstep { vec![upper] } else { vec![format!("{state} >= 0"), upper] }
+    }
+
     /// Append to `body` literals that hold exactly when `f` (or its negation, when `positive`
     /// is false) holds; sub-formulas that are not conjunctions of literals get auxiliary atoms.
     fn compile(&mut self, f: &Formula, positive: bool, mode: Mode, times: &Times, body: &mut Vec<String>, out: &mut Out) {
@@ -619,8 +645,20 @@ impl Translator<'_> {
             Formula::At(t, x) => {
                 let mut d = Vec::new();
                 let state = self.term_at(t, &mut d, times);
+                let range = self.stamp_range(t, x, &state, times);
                 let inner = Times { state, horizon: times.horizon.clone() };
-                self.compile(x, positive, mode, &inner, body, out);
+                if range.is_empty() || positive {
+                    body.extend(range);
+                    self.compile(x, positive, mode, &inner, body, out);
+                } else {
+                    // ¬(k: F) = ¬(k within the history ∧ F at k): an auxiliary atom for the conjunction.
+                    let a = self.aux_atom(f, false, out.part);
+                    let mut b = range;
+                    self.compile(x, true, Mode::Plain, &inner, &mut b, out);
+                    let b = self.complete_for(f, b);
+                    out.rules.push(format!("{a} :- {}.", b.join(", ")));
+                    body.push(format!("not {a}"));
+                }
             }
             Formula::And(xs) if positive => xs.iter().for_each(|x| self.compile(x, true, mode, times, body, out)),
             Formula::Or(xs) if !positive => xs.iter().for_each(|x| self.compile(x, false, mode, times, body, out)),
