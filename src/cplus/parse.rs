@@ -70,6 +70,13 @@ pub fn parse_file(file: FileId, text: &str, diags: &mut Diagnostics) -> Vec<Stmt
         match pair.as_rule() {
             Rule::EOI => {}
             Rule::junk => b.junk(pair, text, diags),
+            Rule::open_comment => {
+                let span = b.span(&pair);
+                diags.push(
+                    Diagnostic::error(Span::new(file, span.lo as usize, span.lo as usize + 2), "unterminated comment: this `/*` is never closed")
+                        .with_help("close it with `*/`; everything after it up to the end of the file was read as the comment"),
+                );
+            }
             _ => match b.statement(pair) {
                 Ok(s) => out.push(s),
                 Err(d) => diags.push(d),
