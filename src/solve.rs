@@ -57,10 +57,16 @@ pub type Action = (String, u32);
 pub struct History {
     pub states: Vec<Vec<String>>,
     pub actions: Vec<Vec<String>>,
-    /// The actions of each transition as CCalc's listing shows them: an action's attributes
-    /// inside its parentheses (`fire(jet1,force(x)=1)`), not beside it. Only the text output
-    /// uses this; tools read the flat `actions`.
-    pub listing: Vec<Vec<String>>,
+    /// What the text output prints; tools read the flat `states` and `actions`.
+    pub listing: Listing,
+}
+
+/// A history as CCalc's listing shows it: an action's attributes inside its parentheses
+/// (`fire(jet1,force(x)=1)`), not beside it, and only the atoms `:- show` / `:- hide` leave.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Listing {
+    pub states: Vec<Vec<String>>,
+    pub actions: Vec<Vec<String>>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -908,6 +914,26 @@ struct Decoder {
     /// For each attribute (name, arity), its action's name and arity: the attribute's first
     /// arguments repeat the action's.
     attribute_of: HashMap<(String, usize), (String, usize)>,
+    /// The description's `:- show` / `:- hide` patterns, in order.
+    shows: Vec<Pattern>,
+}
+
+/// A show pattern with the constant's name and arity and the objects as clingo prints them.
+struct Pattern {
+    show: bool,
+    constant: Option<(String, usize)>,
+    args: Vec<Option<String>>,
+    value: Option<String>,
+}
+
+impl Pattern {
+    fn matches(&self, c: Symbol, v: Symbol) -> bool {
+        let Some(sig) = &self.constant else { return true };
+        let fits = |want: &Option<String>, got: Symbol| want.as_ref().is_none_or(|w| *w == got.to_string());
+        *sig == signature(c)
+            && c.arguments().is_ok_and(|args| self.args.iter().zip(args).all(|(w, a)| fits(w, a)))
+            && fits(&self.value, v)
+    }
 }
 
 impl Decoder {
@@ -929,7 +955,27 @@ impl Decoder {
                     .collect()
             })
             .unwrap_or_default();
-        Decoder { order, rendered: RefCell::new(HashMap::new()), attribute_of }
+        let shows = desc
+            .map(|d| {
+                d.shows
+                    .iter()
+                    .map(|p| Pattern {
+                        show: p.show,
+                        constant: p.constant.map(|id| (d.constants[id].name.clone(), d.constants[id].args.len())),
+                        args: p.args.iter().map(|a| a.as_ref().map(|v| v.to_string())).collect(),
+                        value: p.value.as_ref().map(|v| v.to_string()),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        Decoder { order, rendered: RefCell::new(HashMap::new()), attribute_of, shows }
+    }
+
+    /// As in CCalc: everything is listed unless some `:- show` names atoms; then the last
+    /// pattern that matches decides.
+    fn listed(&self, c: Symbol, v: Symbol) -> bool {
+        let default = !self.shows.iter().any(|p| p.show && p.constant.is_some());
+        self.shows.iter().rev().find(|p| p.matches(c, v)).map_or(default, |p| p.show)
     }
 
     fn render(&self, c: Symbol, v: Symbol) -> Option<Rc<Shown>> {
@@ -943,7 +989,7 @@ impl Decoder {
             let term = if own.is_empty() { name.to_string() } else { format!("{name}({})", own.join(",")) };
             Some((Symbol::create_function(action, of, true).ok()?, with_value(term, v, true)?))
         });
-        Some(Rc::new(Shown { id, symbol: c, text, in_action }))
+        Some(Rc::new(Shown { id, symbol: c, text, in_action, listed: self.listed(c, v) }))
     }
 
     /// The listing of one transition's actions: each attribute inside its action.
@@ -997,7 +1043,11 @@ impl Decoder {
         for xs in states.iter_mut().chain(actions.iter_mut()) {
             xs.sort_by(|a, b| (a.id, &a.text).cmp(&(b.id, &b.text)));
         }
-        let listing = actions.iter().map(|xs| Self::listing(xs)).collect();
+        let listed = |xs: &[Rc<Shown>]| xs.iter().filter(|a| a.listed).cloned().collect::<Vec<_>>();
+        let listing = Listing {
+            states: states.iter().map(|xs| texts(&listed(xs))).collect(),
+            actions: actions.iter().map(|xs| Self::listing(&listed(xs))).collect(),
+        };
         History { states: states.iter().map(|xs| texts(xs)).collect(), actions: actions.iter().map(|xs| texts(xs)).collect(), listing }
     }
 }
@@ -1052,6 +1102,8 @@ struct Shown {
     symbol: Symbol,
     text: String,
     in_action: Option<(Symbol, String)>,
+    /// Whether `:- show` / `:- hide` leave it in the listing.
+    listed: bool,
 }
 
 /// A constant's term with its value, as CCalc shows it: a true Boolean by name, false and

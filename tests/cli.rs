@@ -48,6 +48,20 @@ fn text_answer_lists_attributes_inside_their_action_like_ccalc() {
 }
 
 #[test]
+fn show_and_hide_choose_what_the_listing_prints_not_the_models() {
+    let (code, out, err) = causeway(&["solve", "tests/data/show.cp", "--models", "0"]);
+    assert_eq!(code, 0, "{err}");
+    // at(I)=a and lit are hidden; at(i1)=b is shown by value, cnt by name.
+    assert!(out.contains("0:  cnt=0\n"), "{out}");
+    assert!(out.contains("ACTIONS:  go(i1,b)\n"), "{out}");
+    assert!(out.contains("1:  at(i1)=b  cnt=0\n"), "{out}");
+    assert!(out.contains("Models: 1 "), "{out}");
+    let (_, out, _) = causeway(&["solve", "tests/data/show.cp", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["models"][0]["states"][0], serde_json::json!(["at(i1)=a", "at(i2)=a", "lit", "cnt=0"]));
+}
+
+#[test]
 fn exact_maxstep_means_exactly_that_many_steps() {
     let (code, out, _) = causeway(&["solve", "encodings/blocks.cp", "--maxstep", "3", "--format", "json"]);
     assert_eq!(code, 0);

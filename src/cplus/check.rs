@@ -474,17 +474,57 @@ impl<'a> Checker<'a> {
                 Statement::Show(items) | Statement::Hide(items) => {
                     let show = matches!(s.node, Statement::Show(_));
                     for i in items {
-                        let name = i.as_app().map(|(n, _)| n.to_string());
-                        let name = match name.as_deref() {
-                            Some("all" | "atoms") => None,
-                            _ => name,
-                        };
-                        self.desc.shows.push(ShowPattern { show, name });
+                        if let Some(p) = self.show_pattern(show, i) {
+                            self.desc.shows.push(p);
+                        }
                     }
                 }
                 _ => {}
             }
         }
+    }
+
+    /// `c(args)` or `c(args)=v`, with variables for "any", `-c` as `c`; `all` / `atoms` for every atom.
+    fn show_pattern(&mut self, show: bool, item: &Expr) -> Option<ShowPattern> {
+        let mut e = item.strip();
+        while let ExprKind::Neg(x) = &e.kind {
+            e = x.strip();
+        }
+        let (atom, value) = match &e.kind {
+            ExprKind::Bin(BinOp::Eq, a, v) => (a.strip(), Some(&**v)),
+            _ => (e, None),
+        };
+        let Some((name, args)) = atom.as_app() else {
+            self.diags.error(item.span, "expected a constant, `c(args)`, `c(args)=v` or `all`");
+            return None;
+        };
+        if args.is_empty() && value.is_none() && matches!(name, "all" | "atoms") {
+            return Some(ShowPattern { show, constant: None, args: Vec::new(), value: None });
+        }
+        let Some(&id) = self.const_ids.get(&(name.to_string(), args.len())) else {
+            let known = self.const_ids.keys().any(|(n, _)| n == name);
+            let what = if known { format!("`{name}` takes a different number of arguments") } else { format!("`{name}` is not a declared constant") };
+            self.diags.error(atom.span, what);
+            return None;
+        };
+        let mut pattern_term = |e: &Expr| -> Option<Option<Value>> {
+            if let ExprKind::Var(_) = e.strip().kind {
+                return Some(None);
+            }
+            match show_value(e) {
+                Some(v) => Some(Some(v)),
+                None => {
+                    self.diags.error(e.span, "a show pattern takes variables or objects here");
+                    None
+                }
+            }
+        };
+        let args = args.iter().map(&mut pattern_term).collect::<Option<Vec<_>>>()?;
+        let value = match value {
+            Some(v) => pattern_term(v)?,
+            None => None,
+        };
+        Some(ShowPattern { show, constant: Some(id), args, value })
     }
 
     fn asp(&mut self, language: &str, text: &str, span: Span) {
@@ -1170,6 +1210,20 @@ pub fn ground_value(t: &Term) -> Option<Value> {
         Term::Int(n) => Some(Value::Int(*n)),
         Term::Obj(n, args) if args.is_empty() => Some(Value::Id(n.clone())),
         Term::Obj(n, args) => Some(Value::App(n.clone(), args.iter().map(ground_value).collect::<Option<_>>()?)),
+        _ => None,
+    }
+}
+
+/// An object as a show pattern writes it: a number, a name, or a constructor applied to objects.
+fn show_value(e: &Expr) -> Option<Value> {
+    match &e.strip().kind {
+        ExprKind::Int(n) => Some(Value::Int(*n)),
+        ExprKind::Neg(x) => match x.strip().kind {
+            ExprKind::Int(n) => Some(Value::Int(-n)),
+            _ => None,
+        },
+        ExprKind::Ident(n) => Some(Value::Id(n.clone())),
+        ExprKind::App(n, args) => Some(Value::App(n.clone(), args.iter().map(show_value).collect::<Option<_>>()?)),
         _ => None,
     }
 }

@@ -207,11 +207,16 @@ pub struct AspBlock {
     pub span: Span,
 }
 
-/// A `:- show` / `:- hide` pattern: a constant name with optional argument and value terms.
+/// A `:- show` / `:- hide` pattern: which atoms the listing prints (the models are not changed).
 #[derive(Clone, Debug)]
 pub struct ShowPattern {
     pub show: bool,
-    pub name: Option<String>,
+    /// `None` for `all` (and CCalc's `atoms`): every atom.
+    pub constant: Option<ConstId>,
+    /// Per argument the object it must be, `None` where the pattern has a variable.
+    pub args: Vec<Option<Value>>,
+    /// The value the atom must have (`c=v`), `None` for any.
+    pub value: Option<Value>,
 }
 
 #[derive(Clone, Debug, Default)]
