@@ -83,6 +83,18 @@ fn timeout_ends_cleanly_with_unknown() {
 }
 
 #[test]
+fn timeout_during_grounding_ends_cleanly_every_time() {
+    // Grounding cannot be interrupted; the watchdog ends the process. It used to crash in
+    // clingo's static destructors about one run in three, so try several times.
+    for _ in 0..3 {
+        let (code, out, err) = causeway(&["solve", "tests/data/long_grounding.cp", "--timeout", "1", "--format", "json"]);
+        assert_eq!(code, 3, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("the JSON answer is printed");
+        assert_eq!(v["result"], "UNKNOWN");
+    }
+}
+
+#[test]
 fn translation_names_the_law_of_each_rule() {
     let (code, out, _) = causeway(&["translate", "encodings/blocks.cp"]);
     assert_eq!(code, 0);

@@ -268,7 +268,11 @@ fn watchdog(limit: Duration, start: Instant, label: String, format: Format) {
         }
         use std::io::Write;
         let _ = std::io::stdout().flush();
-        std::process::exit(EXIT_TIMEOUT.into());
+        let _ = std::io::stderr().flush();
+        // Not `process::exit`: it runs clingo's static destructors while the main thread is
+        // still grounding with them, which crashed (SIGSEGV, heap corruption) about one run in three.
+        // SAFETY: `_exit` ends the process at once; the answer is already flushed.
+        unsafe { libc::_exit(EXIT_TIMEOUT.into()) }
     });
 }
 
