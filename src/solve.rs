@@ -114,6 +114,9 @@ pub struct Answer {
     pub nogoods: usize,
     /// `solve()` calls made on the Control.
     pub solver_calls: usize,
+    /// The time limit ended the search. With models found by then the outcome is still
+    /// SATISFIABLE (at that length, not exhausted), as clingo reports an interrupted enumeration.
+    pub timed_out: bool,
     pub stats: Stats,
 }
 
@@ -456,7 +459,7 @@ fn horizons<C: ControlCtx>(
         ctl.add("check", &[p], &rule)?;
     }
     ctl.add("check", &[p], &format!("#external query({p})."))?;
-    let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching };
+    let mut run = Run { stats: Stats::default(), tried: Vec::new(), models: Vec::new(), rejected: 0, solver_calls: 0, learned: Vec::new(), watching, timed_out: false };
     let mut t: u32 = 0;
     let mut last_sat: Option<u32> = None;
     loop {
@@ -506,7 +509,14 @@ fn horizons<C: ControlCtx>(
                 conflicts: s.conflicts - before.3,
             });
             match end {
-                LengthEnd::Interrupted | LengthEnd::Stopped => return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle)),
+                LengthEnd::Interrupted if !run.models.is_empty() => {
+                    run.timed_out = true;
+                    return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle));
+                }
+                LengthEnd::Interrupted | LengthEnd::Stopped => {
+                    run.timed_out = matches!(end, LengthEnd::Interrupted);
+                    return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle));
+                }
                 LengthEnd::Enough => return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle)),
                 LengthEnd::Exhausted { sat } => {
                     if sat {
@@ -521,6 +531,7 @@ fn horizons<C: ControlCtx>(
             }
         }
         if timed_out {
+            run.timed_out = true;
             return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle));
         }
         if imax.is_some_and(|m| t >= m) {
@@ -548,6 +559,7 @@ struct Run {
     learned: Vec<String>,
     /// What the watcher's propagator reports, if there is one.
     watching: Option<Arc<Watching>>,
+    timed_out: bool,
 }
 
 impl Run {
@@ -571,7 +583,7 @@ impl Run {
         }
         let maxstep = if outcome == Outcome::Satisfiable { maxstep } else { None };
         let nogoods = self.watching.as_ref().map_or(0, |w| w.nogoods.load(Ordering::Relaxed));
-        Answer { outcome, maxstep, tried: self.tried, models: self.models, exhausted, rejected: self.rejected, nogoods, solver_calls: self.solver_calls, stats }
+        Answer { outcome, maxstep, tried: self.tried, models: self.models, exhausted, rejected: self.rejected, nogoods, solver_calls: self.solver_calls, timed_out: self.timed_out, stats }
     }
 }
 

@@ -95,6 +95,20 @@ fn timeout_during_grounding_ends_cleanly_every_time() {
 }
 
 #[test]
+fn timeout_during_enumeration_keeps_the_models_found() {
+    let (code, out, err) = causeway(&["solve", "tests/data/many_models.cp", "--models", "0", "--timeout", "1", "--format", "json"]);
+    assert_eq!(code, 3, "the time limit still has its exit code");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    // Answered, as clingo reports an interrupted enumeration: SATISFIABLE, N+ models.
+    assert_eq!(v["result"], "SATISFIABLE");
+    assert_eq!(v["maxstep"], 0);
+    assert_eq!(v["exhausted"], false);
+    let n = v["model_count"].as_u64().unwrap();
+    assert!(n > 0 && n < 1 << 24, "{n}");
+    assert!(err.contains("the time limit ended the enumeration"), "{err}");
+}
+
+#[test]
 fn translation_names_the_law_of_each_rule() {
     let (code, out, _) = causeway(&["translate", "encodings/blocks.cp"]);
     assert_eq!(code, 0);

@@ -235,7 +235,10 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         }
         Format::Text => print_text(&query.label, &answer, args.stats),
     }
-    if answer.outcome == Outcome::Unknown { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
+    if answer.timed_out && answer.outcome == Outcome::Satisfiable {
+        eprintln!("causeway: the time limit ended the enumeration after {} models at maxstep {}", answer.models.len(), answer.maxstep.unwrap_or(0));
+    }
+    if answer.timed_out { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
 }
 
 /// Set once an answer is being printed, so the watchdog and the answer never both print.
@@ -261,6 +264,7 @@ fn watchdog(limit: Duration, start: Instant, label: String, format: Format) {
             rejected: 0,
             nogoods: 0,
             solver_calls: 0,
+            timed_out: true,
         };
         match format {
             Format::Json => println!("{}", answer_json(&label, &answer)),

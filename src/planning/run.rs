@@ -12,7 +12,7 @@ use crate::cplus::read::read_description;
 use crate::cplus::translate::{Encoding, translate};
 use crate::oracle::Oracle;
 use crate::perception::{Perception, Scene, session};
-use crate::solve::{OracleCalls, Outcome, Search, SolveOptions, search, search_watched};
+use crate::solve::{OracleCalls, Search, SolveOptions, search, search_watched};
 use serde::Serialize;
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
@@ -165,7 +165,7 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
         plans.push(PlanOut { actions: j.plan.steps(), feasible, valid: violation.is_none(), violation: violation.map(|v| v.to_string()) });
     }
     let feasible = plans.iter().filter(|p| p.feasible).count();
-    let timed_out = answer.outcome == Outcome::Unknown;
+    let timed_out = answer.timed_out;
     let status = if timed_out {
         "timeout"
     } else if feasible == 0 {
