@@ -176,10 +176,10 @@ impl<'a> Checker<'a> {
 
     /// Compute every sort's members: its own objects, constructor instances, and its subsorts'.
     fn sort_members(&mut self, edges: &[syntax::SortEdge], groups: &[(Vec<ObjectItem>, String, Span)]) {
-        let mut subs: HashMap<SortId, Vec<SortId>> = HashMap::new();
+        let mut subs: HashMap<SortId, Vec<(SortId, Span)>> = HashMap::new();
         for e in edges {
             let (a, b) = (self.add_sort(&e.sup.0), self.add_sort(&e.sub.0));
-            subs.entry(a).or_default().push(b);
+            subs.entry(a).or_default().push((b, e.sub.1));
         }
         let mut own: HashMap<SortId, Vec<(ObjectItem, Span)>> = HashMap::new();
         for (items, sort, span) in groups {
@@ -201,7 +201,7 @@ impl<'a> Checker<'a> {
     fn members_of(
         &mut self,
         s: SortId,
-        subs: &HashMap<SortId, Vec<SortId>>,
+        subs: &HashMap<SortId, Vec<(SortId, Span)>>,
         own: &HashMap<SortId, Vec<(ObjectItem, Span)>>,
         state: &mut Vec<u8>,
     ) {
@@ -258,10 +258,11 @@ impl<'a> Checker<'a> {
                 }
             }
         }
-        for &sub in subs.get(&s).into_iter().flatten() {
+        for &(sub, span) in subs.get(&s).into_iter().flatten() {
             if state[sub] == 1 {
-                let name = self.desc.sorts[s].name.clone();
-                self.diags.error(None, format!("sort `{name}` is its own subsort"));
+                let (name, sub) = (&self.desc.sorts[s].name, &self.desc.sorts[sub].name);
+                let msg = if name == sub { format!("sort `{name}` is its own subsort") } else { format!("`{sub}` as a subsort of `{name}` closes a cycle: `{name}` would be its own subsort") };
+                self.diags.error(span, msg);
                 continue;
             }
             self.members_of(sub, subs, own, state);

@@ -74,10 +74,17 @@ impl Loader<'_> {
                     for (name, span) in items {
                         match resolve_include(&dir, &name) {
                             Some(p) => self.file(&p, Some(span)),
-                            None => self.diags.push(
-                                crate::diag::Diagnostic::error(span, format!("included file `{name}` not found"))
-                                    .with_help(format!("looked in {} for `{name}` and `{name}.cp`", dir.display())),
-                            ),
+                            None => {
+                                let base = if Path::new(&name).is_absolute() { PathBuf::from(&name) } else { dir.join(&name) };
+                                let d = crate::diag::Diagnostic::error(span, if base.is_dir() {
+                                    format!("included file `{name}` is a directory")
+                                } else {
+                                    format!("included file `{name}` not found")
+                                });
+                                let folder = if dir.as_os_str().is_empty() { Path::new(".") } else { dir.as_path() };
+                                let place = if Path::new(&name).is_absolute() { String::new() } else { format!(" in {}", folder.display()) };
+                                self.diags.push(d.with_help(format!("looked for `{name}` and `{name}.cp`{place}")));
+                            }
                         }
                     }
                 }
