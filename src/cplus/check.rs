@@ -218,6 +218,9 @@ impl<'a> Checker<'a> {
                             self.diags.error(*span, format!("range {a}..{b} is too large"));
                             continue;
                         }
+                        if b < a {
+                            self.diags.warning(lo.span.to(hi.span), format!("the range {a}..{b} is empty: it adds no objects"));
+                        }
                         members.extend((a..=b).map(Value::Int));
                     }
                 }
@@ -461,8 +464,11 @@ impl<'a> Checker<'a> {
                 Statement::Variables(groups) => {
                     for (vars, sort) in groups {
                         if let Some(d) = self.domain_quiet(sort).or_else(|| self.domain(sort)) {
-                            for (v, _) in vars {
-                                self.variables.insert(v.clone(), d);
+                            for (v, span) in vars {
+                                if let Some(old) = self.variables.insert(v.clone(), d).filter(|&old| old != d) {
+                                    let (old, new) = (self.domain_name(old), self.domain_name(d));
+                                    self.diags.warning(*span, format!("variable `{v}` declared again: it ranged over `{old}`, from here on over `{new}`"));
+                                }
                             }
                         }
                     }
@@ -764,6 +770,9 @@ impl<'a> Checker<'a> {
         for item in items {
             match item {
                 syntax::QueryItem::Label(l, _) => label = l.clone(),
+                syntax::QueryItem::MaxStep { span, .. } if maxstep.is_some() => {
+                    self.diags.error(*span, "a second `maxstep` in this query: give one, exact (`maxstep :: 3`) or a range (`maxstep :: 0..10`)");
+                }
                 syntax::QueryItem::MaxStep { lo, hi, span } => {
                     let to_step = |c: &mut Self, e: &Expr| -> Option<u32> {
                         let v = c.int(e)?;
