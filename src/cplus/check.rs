@@ -542,15 +542,19 @@ impl<'a> Checker<'a> {
         // clingo 3 display directives (`#hide h(eql(…))`) are not clingo 5 syntax and only
         // affected display in the old toolchain.
         let mut kept = String::new();
+        let mut first_dropped = None;
         for stmt in split_asp_statements(text) {
             let t = stmt.trim_start();
             if t.starts_with("#hide") || (t.starts_with("#show") && !t.contains('/') && !t.contains(':')) {
+                // `stmt` is a slice of `text`: its offset locates the directive.
+                let at = span.lo as usize + (t.as_ptr() as usize - text.as_ptr() as usize);
+                first_dropped.get_or_insert(Span::new(span.file, at, at + t.trim_end().len()));
                 continue;
             }
             kept.push_str(stmt);
         }
-        if kept.len() != text.len() && !kept.trim().is_empty() || kept.trim().is_empty() && !text.trim().is_empty() {
-            self.diags.warning(span, "clingo 3 `#hide`/`#show` directives in an ASP block dropped (clingo 5 syntax differs)");
+        if let Some(at) = first_dropped {
+            self.diags.warning(at, "clingo 3 `#hide`/`#show` directives in an ASP block dropped (clingo 5 syntax differs)");
         }
         if !kept.trim().is_empty() {
             self.desc.asp.push(AspBlock { text: kept, span });
