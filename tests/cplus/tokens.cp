@@ -1,4 +1,4 @@
-% Tokens: formulas. Quantifiers, `->>`, `<->`, `++`, `\=` between constants, `>` between
+% Tokens: formulas. Quantifiers, `->>`, `<->`, `++` (and `|`), `\=` between constants, `>` between
 % constants, CCalc's `,` conjunction, term order and arithmetic in `where`, a value computed
 % from a variable (K+1), `a..infinity`, `maxstep-1:` and stamped sub-formulas comparing one
 % constant at two times.
@@ -20,6 +20,7 @@
 % expect: query far: SATISFIABLE maxstep 4 models 2
 % expect: query 3: SATISFIABLE maxstep 2 models 1
 % expect: query 4: SATISFIABLE maxstep 0 models 6
+% expect: query 5: SATISFIABLE maxstep 0 models 2
 
 :- sorts pos; token.
 :- objects 0..3 :: pos; t1, t2 :: token.
@@ -51,3 +52,7 @@ nonexecutable step_right(X), step_right(Y) where X @< Y.
 
 :- query label :: 4; maxstep :: 0;
   0: loc(t2) > loc(t1).
+
+% query 1 with Cplus2ASP v3's `|` for `++`: the same 2 models.
+:- query label :: 5; maxstep :: 0;
+  0: (loc(t1)=0 ->> loc(t2)=1) & (loc(t2)=3 <-> loc(t1)=2) & (loc(t1)=0 | loc(t1)=2).

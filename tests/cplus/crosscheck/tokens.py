@@ -18,4 +18,6 @@ check("tokens.cp", domain, {
     "far": (":- not loc(t1,0,0). :- not loc(t2,1,0). :- not loc(t1,2,n). :- not loc(t2,3,n).", range(1, 11)),
     "3": (":- not loc(t1,0,0). :- not loc(t2,2,0). :- not move(t1,n-1). :- loc(t2,K,0), not loc(t2,K,n).", [2]),
     "4": (":- loc(t1,K1,0), loc(t2,K2,0), K2 <= K1.", [0]),
+    "5": (":- loc(t1,0,0), not loc(t2,1,0). :- loc(t2,3,0), not loc(t1,2,0). :- loc(t1,2,0), not loc(t2,3,0)."
+          ":- not loc(t1,0,0), not loc(t1,2,0).", [0]),
 })
