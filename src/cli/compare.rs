@@ -31,7 +31,7 @@ pub struct CompareArgs {
     /// Translation of side B when it is C+.
     #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
     pub encoding_b: EncodingArg,
-    #[arg(long)]
+    #[arg(long, value_parser = super::seconds)]
     pub timeout: Option<f64>,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -42,7 +42,7 @@ pub fn run(args: CompareArgs) -> ExitCode {
         Ok(m) => m,
         Err(e) => {
             eprintln!("causeway: {e}");
-            return ExitCode::from(2);
+            return ExitCode::from(super::EXIT_USAGE);
         }
     };
     let a = Side::from_path(&args.a, args.encoding_a.into());

@@ -45,7 +45,7 @@ pub struct GridArgs {
     #[arg(long, default_value_t = 5)]
     pub runs: usize,
     /// Seconds per run (the paper's cut-off).
-    #[arg(long, default_value_t = 2000.0)]
+    #[arg(long, default_value_t = 2000.0, value_parser = super::seconds)]
     pub timeout: f64,
     #[arg(long, default_value = "0..8")]
     pub maxstep: String,

@@ -17,6 +17,8 @@ use std::process::ExitCode;
 
 /// The input was wrong (syntax, sorts, files, scenes): diagnostics are on stderr.
 pub const EXIT_INPUT: u8 = 1;
+/// The command line was wrong (clap's own usage errors exit with 2 too).
+pub const EXIT_USAGE: u8 = 2;
 /// The run hit `--timeout` before an answer; the output says UNKNOWN.
 pub const EXIT_TIMEOUT: u8 = 3;
 /// Something failed inside causeway or clingo.
@@ -56,6 +58,12 @@ enum Command {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
+}
+
+/// A time limit in seconds for clap: positive and finite (a `Duration` cannot hold the rest).
+pub fn seconds(text: &str) -> Result<f64, String> {
+    let s: f64 = text.parse().map_err(|_| format!("`{text}` is not a number of seconds"))?;
+    if s.is_finite() && s > 0.0 && s <= 1e9 { Ok(s) } else { Err(format!("a time limit must be a positive number of seconds up to 1e9, not {text}")) }
 }
 
 pub fn run() -> ExitCode {

@@ -29,7 +29,7 @@ pub struct PlanArgs {
     #[arg(long, default_value = "0..8")]
     pub maxstep: String,
     /// Give up after this many seconds.
-    #[arg(long)]
+    #[arg(long, value_parser = super::seconds)]
     pub timeout: Option<f64>,
     /// Seed of the simulated camera frame.
     #[arg(long, default_value_t = 0)]

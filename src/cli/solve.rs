@@ -69,7 +69,7 @@ pub struct SolveArgs {
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
     /// Give up after this many seconds; the result is UNKNOWN.
-    #[arg(long)]
+    #[arg(long, value_parser = super::seconds)]
     pub timeout: Option<f64>,
     /// Print solver statistics (text); in JSON, add clingo's whole statistics tree.
     #[arg(long)]
@@ -146,7 +146,7 @@ pub fn parse_maxstep(s: &str) -> Result<MaxStep, String> {
                 Ok(MaxStep::Range(a, None))
             } else {
                 let b: u32 = b.parse().map_err(|_| bad())?;
-                if b < a { Err(bad()) } else { Ok(MaxStep::Range(a, Some(b))) }
+                if b < a { Err(format!("bad --maxstep `{s}`: the range is empty ({a} is above {b})")) } else { Ok(MaxStep::Range(a, Some(b))) }
             }
         }
     }
@@ -191,7 +191,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         Ok(m) => m.unwrap_or(query.maxstep.clone()),
         Err(e) => {
             eprintln!("causeway: {e}");
-            return ExitCode::from(2);
+            return ExitCode::from(super::EXIT_USAGE);
         }
     };
     let solver_args = args.solver_args.as_deref().map(|s| s.split_whitespace().map(String::from).collect()).unwrap_or_default();

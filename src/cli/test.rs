@@ -24,7 +24,7 @@ pub struct TestArgs {
     #[arg(long)]
     pub filter: Option<String>,
     /// Seconds per case.
-    #[arg(long, default_value_t = 120.0)]
+    #[arg(long, default_value_t = 120.0, value_parser = super::seconds)]
     pub timeout: f64,
 }
 
@@ -38,6 +38,11 @@ pub fn run(args: TestArgs) -> ExitCode {
     };
     if let Some(f) = &args.filter {
         cases.retain(|c| c.name.contains(f.as_str()));
+        // A mistyped filter must not pass a CI job by running nothing.
+        if cases.is_empty() {
+            eprintln!("causeway test: no case under the paths matches the filter `{f}`");
+            return ExitCode::from(super::EXIT_USAGE);
+        }
     }
     let exe = match std::env::current_exe() {
         Ok(e) => e,

@@ -129,7 +129,8 @@ fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
         };
         // As in conformance.py: maxstep and model counts are checked for satisfiable entries.
         let (maxstep, models) = if satisfiable {
-            (number("maxstep")?.map(|m| m as u32), number("model_count")?.map(|n| n as usize))
+            let maxstep = number("maxstep")?.map(|m| u32::try_from(m).map_err(|_| bad("\"maxstep\" is too large"))).transpose()?;
+            (maxstep, number("model_count")?.map(|n| n as usize))
         } else {
             (None, None)
         };
