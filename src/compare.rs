@@ -55,12 +55,14 @@ pub struct Comparison {
     /// Same outcome, same shortest length, and every model at that length enumerated on both
     /// sides with the same sets of histories.
     pub equivalent: bool,
-    /// Both sides answered and enumerated every model at their length: only then does
-    /// `equivalent: false` mean a difference rather than an incomplete enumeration.
+    /// Both sides answered and either differ in result or shortest length, or enumerated every
+    /// model at it: only then does `equivalent: false` mean a difference rather than an
+    /// incomplete enumeration.
     pub decided: bool,
     pub plans_equal: bool,
     pub histories_equal: bool,
-    /// A plan of A that B lacks, and one of B that A lacks.
+    /// A history of A whose plan B lacks (or, where the plans agree, the history itself), and
+    /// one of B that A lacks; only when the comparison is decided and not equivalent.
     pub only_in_a: Option<History>,
     pub only_in_b: Option<History>,
 }
@@ -98,12 +100,22 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
     let plans_equal = plans(&a) == plans(&b);
     let histories_equal = histories(&a) == histories(&b);
+    let answered = [&a, &b].iter().all(|s| s.answer.outcome != Outcome::Unknown);
+    let same_answer = a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep;
+    // Shortest lengths are exact (the shorter ones are proven empty), so a different result or
+    // length decides on its own; the same one needs every model on both sides.
+    let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted));
+    let equivalent = decided && same_answer && histories_equal;
+    // A witness only where it is one: a plan (or, with equal plans, a history) the other side
+    // was shown not to have.
     let first_missing = |x: &SideReport, y: &SideReport| {
-        let ys = plans(y);
-        x.answer.models.iter().find(|m| !ys.contains(&m.actions)).cloned()
+        if !decided || equivalent {
+            return None;
+        }
+        let (ys, yh) = (plans(y), histories(y));
+        let models = &x.answer.models;
+        models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(|m| !yh.contains(&(m.states.clone(), m.actions.clone())))).cloned()
     };
-    let decided = [&a, &b].iter().all(|s| s.answer.outcome != Outcome::Unknown && s.answer.exhausted);
-    let equivalent = decided && a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep && histories_equal;
     Ok(Comparison {
         only_in_a: first_missing(&a, &b),
         only_in_b: first_missing(&b, &a),

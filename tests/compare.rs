@@ -40,6 +40,19 @@ fn a_partial_enumeration_leaves_equivalence_undecided() {
 }
 
 #[test]
+fn a_different_shortest_length_decides_without_enumerating() {
+    // Shorter lengths are proven empty on both sides, so one model each is enough.
+    let v = compare("encodings/hanoi.cp", "tests/data/hanoi-any-size.lp", &["--models", "1"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    assert_ne!(v["a"]["maxstep"], v["b"]["maxstep"], "{v}");
+    assert!(v["only_in_b"].is_object(), "{v}");
+    // With the same length and a partial enumeration there is no witness to show.
+    let v = compare("encodings/blocks.cp", "encodings/blocks.lp", &["--maxstep", "5", "--models", "2"]);
+    assert_eq!(v["decided"], false, "{v}");
+    assert!(v["only_in_a"].is_null() && v["only_in_b"].is_null(), "{v}");
+}
+
+#[test]
 fn split_bodies_keep_the_histories() {
     for q in ["0", "1", "4", "5"] {
         let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);

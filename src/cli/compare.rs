@@ -109,8 +109,19 @@ fn print_text(c: &Comparison) {
     } else {
         println!("UNDECIDED: not every model was enumerated on both sides (--models 0 decides)");
     }
-    for (side, h) in [("A", &c.only_in_a), ("B", &c.only_in_b)] {
-        if let Some(h) = h {
+    for (side, other, h) in [("A", &c.b, &c.only_in_a), ("B", &c.a, &c.only_in_b)] {
+        let Some(h) = h else { continue };
+        let plan_shared = other.answer.models.iter().any(|m| m.actions == h.actions);
+        if plan_shared {
+            // Same actions, other states: show the whole history.
+            println!("\na history only {side} has (the other side has its plan with other states):");
+            for (t, state) in h.states.iter().enumerate() {
+                println!("  {t}:  {}", state.join("  "));
+                if let Some(acts) = h.actions.get(t) {
+                    println!("  ACTIONS:  {}", acts.join("  "));
+                }
+            }
+        } else {
             println!("\na plan only {side} has:");
             for (t, acts) in h.actions.iter().enumerate() {
                 println!("  {t}: {}", acts.join("  "));
