@@ -81,7 +81,7 @@ pub enum CompareError {
     /// A side could not be read (rendered diagnostics or a file error).
     Input(String),
     /// clingo failed on a side.
-    Solver(String),
+    Solver(String, crate::solve::SolveError),
 }
 
 pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
@@ -170,7 +170,7 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
 fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Result<SideReport, CompareError> {
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args: Vec::new() };
     let mut answer = solve_program(&p.program, &opts, None, p.desc.as_ref())
-        .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe())))?;
+        .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
     answer.stats.translate_s = p.translate_s;
     Ok(SideReport { name: side.describe(), answer })
 }

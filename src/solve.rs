@@ -122,8 +122,13 @@ pub struct Answer {
 
 #[derive(Debug)]
 pub enum SolveError {
-    /// The program was rejected by clingo (a bug in the translation, or a bad ASP block).
+    /// clingo failed while grounding or solving.
     Clingo(String),
+    /// clingo rejected the solver options (`--solver-args`): a usage error.
+    Options(String),
+    /// clingo could not parse the program: a hand-written encoding or an ASP block in a
+    /// description (its message, with the place, is on stderr from clingo's logger).
+    Program(String),
     /// An oracle failed to answer a question.
     Oracle(String),
 }
@@ -132,9 +137,24 @@ impl std::fmt::Display for SolveError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SolveError::Clingo(m) => write!(f, "clingo: {m}"),
+            SolveError::Options(m) => write!(f, "clingo rejected the solver options: {m}"),
+            SolveError::Program(m) => write!(f, "clingo could not read the program: {m}"),
             SolveError::Oracle(m) => write!(f, "oracle: {m}"),
         }
     }
+}
+
+fn options_error(e: ClingoError) -> SolveError {
+    SolveError::Options(e.to_string())
+}
+
+/// The program's three parts, a parse error being the program's fault, not causeway's.
+fn add_parts<C: ControlCtx>(ctl: &mut GenericControl<C>, program: &Program) -> Result<(), SolveError> {
+    let param = [program.param.as_str()];
+    for (name, params, text) in [("base", &[][..], &program.base), ("step", &param[..], &program.step), ("check", &param[..], &program.check)] {
+        ctl.add(name, params, text).map_err(|e| SolveError::Program(e.to_string()))?;
+    }
+    Ok(())
 }
 
 impl From<ClingoError> for SolveError {
@@ -413,12 +433,16 @@ fn search_program(
             args.push(ours.into());
         }
     }
+    // The model count is causeway's own: it counts accepted histories, clingo's would not.
+    if let Some(a) = opts.solver_args.iter().find(|a| a.starts_with("--models") || (a.starts_with("-n") && !a.starts_with("--"))) {
+        return Err(SolveError::Options(format!("`{a}`: the number of models is causeway's own option, `--models K`")));
+    }
     args.extend(opts.solver_args.iter().cloned());
     let functions = Handler { oracle: oracle.clone(), seen: HashMap::new() };
     let decoder = Decoder::new(desc);
     match watcher {
         None => {
-            let ctl = clingo::control(args)?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
+            let ctl = clingo::control(args).map_err(options_error)?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
             horizons(ctl, program, opts, oracle, hook, &decoder, start, None)
         }
         Some(watcher) => {
@@ -426,7 +450,7 @@ fn search_program(
             let bridge = Bridge { watcher, actions: ActionLits::default(), watching: watching.clone() };
             // A control with a propagator is never freed by the crate (B1, about 385 KB): one
             // per query, and the experiment runs each query in its own process.
-            let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions })?;
+            let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions }).map_err(options_error)?;
             horizons(ctl, program, opts, oracle, hook, &decoder, start, Some(watching))
         }
     }
@@ -445,9 +469,7 @@ fn horizons<C: ControlCtx>(
     watching: Option<Arc<Watching>>,
 ) -> Result<Answer, SolveError> {
     let deadline = opts.timeout.map(|d| start + d);
-    ctl.add("base", &[], &program.base)?;
-    ctl.add("step", &[program.param.as_str()], &program.step)?;
-    ctl.add("check", &[program.param.as_str()], &program.check)?;
+    add_parts(&mut ctl, program)?;
     let (imin, imax) = opts.maxstep.bounds();
     // What clingo's incmode does on our output (`translate --incmode`): it solves below the
     // minimum length too, where a constraint makes the query fail, and it declares the query
@@ -1073,9 +1095,7 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions: Handler { oracle: None, seen: HashMap::new() } };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
     let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
-    ctl.add("base", &[], &program.base)?;
-    ctl.add("step", &[program.param.as_str()], &program.step)?;
-    ctl.add("check", &[program.param.as_str()], &program.check)?;
+    add_parts(&mut ctl, program)?;
     ctl.ground(&[Part::new("base", vec![])?])?;
     for t in 1..=horizon {
         ctl.ground(&[Part::new("step", vec![Symbol::create_number(t as i32)])?])?;

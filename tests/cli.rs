@@ -109,6 +109,18 @@ fn timeout_during_enumeration_keeps_the_models_found() {
 }
 
 #[test]
+fn clingo_rejecting_options_or_an_encoding_is_the_users_error_not_an_internal_one() {
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--bogus"]);
+    assert_eq!(code, 2, "a usage error: {err}");
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--models=3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("`--models K`"), "{err}");
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", "tests/data/syntax_error.lp"]);
+    assert_eq!(code, 1, "bad input: {err}");
+    assert!(err.contains("3:9") && err.contains("could not read the program"), "{err}");
+}
+
+#[test]
 fn translation_names_the_law_of_each_rule() {
     let (code, out, _) = causeway(&["translate", "encodings/blocks.cp"]);
     assert_eq!(code, 0);

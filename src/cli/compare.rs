@@ -1,7 +1,7 @@
 //! `causeway compare A B`: two encodings of one domain side by side.
 
 use super::solve::{EncodingArg, Format, parse_maxstep};
-use super::{EXIT_INPUT, EXIT_INTERNAL};
+use super::EXIT_INPUT;
 use crate::compare::{CompareError, Comparison, Request, Side, SideReport, compare};
 use crate::solve::History;
 use clap::Args;
@@ -54,9 +54,9 @@ pub fn run(args: CompareArgs) -> ExitCode {
             eprintln!("{}", e.trim_end());
             return ExitCode::from(EXIT_INPUT);
         }
-        Err(CompareError::Solver(e)) => {
-            eprintln!("causeway: {e}");
-            return ExitCode::from(EXIT_INTERNAL);
+        Err(CompareError::Solver(msg, e)) => {
+            eprintln!("causeway: {msg}");
+            return ExitCode::from(super::solve::exit_code(&e));
         }
     };
     match args.format {

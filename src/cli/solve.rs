@@ -6,7 +6,7 @@ use crate::cplus::desc::{Description, MaxStep, Query};
 use crate::cplus::read::read_description;
 use crate::cplus::translate::{Encoding, Program, translate};
 use crate::diag::Diagnostics;
-use crate::solve::{Answer, Outcome, SolveOptions, solve};
+use crate::solve::{Answer, Outcome, SolveError, SolveOptions, solve};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use std::path::PathBuf;
@@ -207,8 +207,8 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     let mut answer = match solve(&p.desc, &p.program, &opts, None) {
         Ok(a) => a,
         Err(e) => {
-            eprintln!("causeway: internal error: {e}");
-            return ExitCode::from(EXIT_INTERNAL);
+            eprintln!("causeway: {}{e}", if matches!(e, SolveError::Clingo(_) | SolveError::Oracle(_)) { "internal error: " } else { "" });
+            return ExitCode::from(exit_code(&e));
         }
     };
     answer.stats.translate_s = p.translate_s;
@@ -239,6 +239,15 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         eprintln!("causeway: the time limit ended the enumeration after {} models at maxstep {}", answer.models.len(), answer.maxstep.unwrap_or(0));
     }
     if answer.timed_out { ExitCode::from(EXIT_TIMEOUT) } else { ExitCode::SUCCESS }
+}
+
+/// Bad solver options are a usage error, an unreadable ASP block bad input, the rest internal.
+pub fn exit_code(e: &SolveError) -> u8 {
+    match e {
+        SolveError::Options(_) => super::EXIT_USAGE,
+        SolveError::Program(_) => EXIT_INPUT,
+        SolveError::Clingo(_) | SolveError::Oracle(_) => EXIT_INTERNAL,
+    }
 }
 
 /// Set once an answer is being printed, so the watchdog and the answer never both print.
