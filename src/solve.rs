@@ -1102,9 +1102,19 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     }
     ctl.ground(&[Part::new("check", vec![Symbol::create_number(horizon as i32)])?])?;
     let o = obs.borrow();
-    let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("#aux{a}"));
+    // Auxiliary atoms get a name of their own that no C+ or interface atom can have.
+    let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("__aux({a})"));
     let lit = |l: i32| if l > 0 { name(l as u32) } else { format!("not {}", name((-l) as u32)) };
-    let mut out: String = o.facts.iter().map(|f| format!("{f}.\n")).collect();
+    let mut out = format!(
+        "% The ground program of horizon {horizon} with its query on; `clingo FILE 0 --project=show` counts\n\
+         % its histories as causeway does.\n"
+    );
+    out.push_str("#show.\n");
+    for (f, arity) in &o.shown {
+        out.push_str(&format!("#show {f}/{arity}.\n"));
+    }
+    out.extend(o.facts.iter().map(|f| format!("{f}.\n")));
+    out.extend(o.externals.iter().map(|&a| format!("{}.\n", name(a))));
     for (choice, head, body) in &o.rules {
         let head: Vec<String> = head.iter().map(|&a| name(a)).collect();
         let head = if *choice { format!("{{ {} }}", head.join("; ")) } else { head.join(" | ") };
@@ -1118,7 +1128,8 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     for (choice, head, bound, body) in &o.weight_rules {
         let head: Vec<String> = head.iter().map(|&a| name(a)).collect();
         let head = if *choice { format!("{{ {} }}", head.join("; ")) } else { head.join(" | ") };
-        let elems: Vec<String> = body.iter().map(|&(l, w)| format!("{w}: {}", lit(l))).collect();
+        // Each element its own tuple: `#sum` is over a set, and equal weights would collapse.
+        let elems: Vec<String> = body.iter().enumerate().map(|(i, &(l, w))| format!("{w},{i}: {}", lit(l))).collect();
         out.push_str(&format!("{head} :- {bound} <= #sum {{ {} }}.\n", elems.join("; ")));
     }
     Ok(out)
@@ -1160,6 +1171,10 @@ type WeightRule = (bool, Vec<u32>, i32, Vec<(i32, i32)>);
 #[derive(Default)]
 struct Observed {
     facts: Vec<String>,
+    /// External atoms: only the query's, which the dump states as true (the answer's horizon).
+    externals: Vec<u32>,
+    /// Name and arity of every shown atom.
+    shown: std::collections::BTreeSet<(String, usize)>,
     names: HashMap<u32, String>,
     rules: Vec<(bool, Vec<u32>, Vec<i32>)>,
     weight_rules: Vec<WeightRule>,
@@ -1183,8 +1198,13 @@ impl clingo::GroundProgramObserver for Recorder {
         self.0.borrow_mut().weight_rules.push((choice, head, lower_bound, body));
         true
     }
+    fn external(&mut self, atom: clingo::Atom, _type_: clingo::ExternalType) -> bool {
+        self.0.borrow_mut().externals.push(atom_id(&atom));
+        true
+    }
     fn output_atom(&mut self, symbol: Symbol, atom: clingo::Atom) -> bool {
         let mut o = self.0.borrow_mut();
+        o.shown.insert(signature(symbol));
         match atom_id(&atom) {
             0 => o.facts.push(symbol.to_string()), // a shown fact has no solver atom
             id => {

@@ -152,6 +152,23 @@ fn dump_ground_writes_the_ground_program() {
 }
 
 #[test]
+fn dumped_ground_programs_have_the_models_of_the_answer() {
+    // clingo reads the dump back (auxiliary atoms named, weights kept apart, the query on) and
+    // finds the histories causeway found: here a #sum (counter) and many exactly-one constraints.
+    for (file, want) in [("tests/cplus/counter.cp", "2"), ("tests/cplus/convoy.cp", "36"), ("encodings/blocks.cp", "1")] {
+        let path = std::env::temp_dir().join(format!("causeway-dump-{}-{want}.lp", std::process::id()));
+        let (code, out, err) = causeway(&["solve", file, "--models", "0", "--format", "json", "--dump-ground", path.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["model_count"].to_string(), want, "{file}");
+        let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
+        let _ = std::fs::remove_file(&path);
+        let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{file}: {out}{err}"));
+        assert_eq!(models.split_whitespace().nth(2), Some(want), "{file}: {out}");
+    }
+}
+
+#[test]
 fn where_goals_take_rigid_constants_as_arguments() {
     let (code, out, err) = causeway(&["solve", "tests/data/where_rigid.cp", "--models", "0", "--format", "json"]);
     assert_eq!(code, 0, "{err}");
