@@ -140,8 +140,19 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
     match side {
         Side::Asp { file } => {
             let text = std::fs::read_to_string(file).map_err(|e| CompareError::Input(format!("{}: {e}", file.display())))?;
-            // `#program` directives inside the text declare the parts.
-            let program = Program { base: text, step: String::new(), check: String::new(), param: "t".into() };
+            if !text.contains("#program step(") {
+                return Err(CompareError::Input(format!(
+                    "{}: no `#program step(t).` part: a hand-written encoding has the parts base, step(t) and check(t) (see encodings/blocks.lp)",
+                    file.display()
+                )));
+            }
+            // `#program` directives inside the text declare the parts. Models are counted on the
+            // interface atoms only, so other shown atoms cannot multiply histories.
+            // (Each part projects its own atoms: a signature's #project covers the atoms known
+            // when its part is grounded.)
+            let project = "#project h/3. #project o/3. #project r/2.";
+            let base = format!("{text}\n#program base.\n{project}\n#program step(t).\n{project}\n#program check(t).\n{project}\n");
+            let program = Program { base, step: String::new(), check: String::new(), param: "t".into() };
             Ok(Prepared { program, desc: None, maxstep: None, translate_s: 0.0 })
         }
         Side::Cplus { file, encoding } => {
@@ -168,9 +179,17 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
 }
 
 fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Result<SideReport, CompareError> {
-    let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args: Vec::new() };
+    let hand_written = matches!(side, Side::Asp { .. });
+    let solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
+    let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args };
     let mut answer = solve_program(&p.program, &opts, None, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
+    if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().all(Vec::is_empty)) {
+        return Err(CompareError::Input(format!(
+            "{}: its models show no h/3 or r/2 atoms: the interface shows fluents as h(c,v,t), actions as o(a,v,t), rigid constants as r(c,v)",
+            side.describe()
+        )));
+    }
     answer.stats.translate_s = p.translate_s;
     Ok(SideReport { name: side.describe(), answer })
 }

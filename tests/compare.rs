@@ -53,6 +53,22 @@ fn a_different_shortest_length_decides_without_enumerating() {
 }
 
 #[test]
+fn hand_written_sides_count_histories_and_keep_to_the_interface() {
+    // A shown atom outside h/o/r does not multiply the histories.
+    let v = compare("encodings/blocks.cp", "tests/data/blocks-extra-shown.lp", &["--maxstep", "5"]);
+    assert_eq!(v["equivalent"], true, "{v}");
+    assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "{v}");
+    // An encoding without a step part is not one of the interface.
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["compare", "encodings/blocks.cp", "tests/data/no_step.lp"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no `#program step(t).` part"));
+}
+
+#[test]
 fn split_bodies_keep_the_histories() {
     for q in ["0", "1", "4", "5"] {
         let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);
