@@ -184,9 +184,10 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Resul
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args };
     let mut answer = solve_program(&p.program, &opts, None, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
-    if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().all(Vec::is_empty)) {
+    // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.
+    if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().chain(&m.actions).all(Vec::is_empty)) {
         return Err(CompareError::Input(format!(
-            "{}: its models show no h/3 or r/2 atoms: the interface shows fluents as h(c,v,t), actions as o(a,v,t), rigid constants as r(c,v)",
+            "{}: its models show no h/3, o/3 or r/2 atoms: the interface shows fluents as h(c,v,t), actions as o(a,v,t), rigid constants as r(c,v)",
             side.describe()
         )));
     }
