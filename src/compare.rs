@@ -12,8 +12,10 @@ use crate::cplus::check::CheckOptions;
 use crate::cplus::desc::{Description, MaxStep};
 use crate::cplus::read::read_description;
 use crate::cplus::translate::{Encoding, Program, translate};
-use crate::solve::{Answer, History, Outcome, SolveOptions, solve_program};
+use crate::solve::{Answer, History, OracleCalls, Outcome, SolveOptions, solve_program};
+use std::cell::RefCell;
 use std::collections::BTreeSet;
+use std::rc::Rc;
 use std::path::{Path, PathBuf};
 
 /// One side of a comparison.
@@ -61,13 +63,29 @@ pub struct Comparison {
     pub decided: bool,
     pub plans_equal: bool,
     pub histories_equal: bool,
+    /// A side shows actions only, so the sides were compared as sets of plans.
+    pub plans_only: bool,
     /// A history of A whose plan B lacks (or, where the plans agree, the history itself), and
     /// one of B that A lacks; only when the comparison is decided and not equivalent.
     pub only_in_a: Option<History>,
     pub only_in_b: Option<History>,
 }
 
+/// A problem instance both sides are solved on, for domains whose instances are generated
+/// (the manipulation domain's scenes): the caller renders it, compare only adds it.
+pub struct Instance {
+    /// C+ files read after every C+ side's own.
+    pub cplus: Vec<PathBuf>,
+    /// Facts added to every hand-written side.
+    pub facts: String,
+    /// `where` predicates answered by the oracle.
+    pub oracle_predicates: Vec<(String, usize)>,
+    /// A fresh oracle for each side.
+    pub oracle: Option<Box<dyn Fn() -> Rc<RefCell<OracleCalls>>>>,
+}
+
 pub struct Request<'a> {
+    pub instance: Option<&'a Instance>,
     pub query: Option<&'a str>,
     pub maxstep: Option<MaxStep>,
     /// Models per side at the answer length; 0 = all (needed to decide equivalence).
@@ -105,16 +123,19 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     // Shortest lengths are exact (the shorter ones are proven empty), so a different result or
     // length decides on its own; the same one needs every model on both sides.
     let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted));
-    let equivalent = decided && same_answer && histories_equal;
+    // A hand-written side may show actions only (manipulation.lp): then plans are what compares.
+    let plans_only = [&a, &b].iter().any(|s| !s.answer.models.is_empty() && s.answer.models.iter().all(|m| m.states.iter().all(Vec::is_empty)));
+    let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
     let first_missing = |x: &SideReport, y: &SideReport| {
         if !decided || equivalent {
             return None;
         }
-        let (ys, yh) = (plans(y), histories(y));
+        let (ys, yh) = (plans(y), if plans_only { BTreeSet::new() } else { histories(y) });
         let models = &x.answer.models;
-        models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(|m| !yh.contains(&(m.states.clone(), m.actions.clone())))).cloned()
+        let history_missing = |m: &&History| !plans_only && !yh.contains(&(m.states.clone(), m.actions.clone()));
+        models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(history_missing)).cloned()
     };
     Ok(Comparison {
         only_in_a: first_missing(&a, &b),
@@ -125,6 +146,7 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         decided,
         plans_equal,
         histories_equal,
+        plans_only,
     })
 }
 
@@ -151,12 +173,19 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
             // (Each part projects its own atoms: a signature's #project covers the atoms known
             // when its part is grounded.)
             let project = "#project h/3. #project o/3. #project r/2.";
-            let base = format!("{text}\n#program base.\n{project}\n#program step(t).\n{project}\n#program check(t).\n{project}\n");
+            let facts = req.instance.map_or("", |i| i.facts.as_str());
+            let base = format!("{text}\n#program base.\n{facts}{project}\n#program step(t).\n{project}\n#program check(t).\n{project}\n");
             let program = Program { base, step: String::new(), check: String::new(), param: "t".into() };
             Ok(Prepared { program, desc: None, maxstep: None, translate_s: 0.0 })
         }
         Side::Cplus { file, encoding } => {
-            let (desc, sources, mut diags) = read_description(std::slice::from_ref(file), &CheckOptions::default(), false);
+            let mut files = vec![file.clone()];
+            let mut options = CheckOptions::default();
+            if let Some(i) = req.instance {
+                files.extend(i.cplus.iter().cloned());
+                options.oracle_predicates = i.oracle_predicates.clone();
+            }
+            let (desc, sources, mut diags) = read_description(&files, &options, false);
             let query = match req.query {
                 Some(l) => desc.query(l).cloned(),
                 None => desc.default_query().cloned(),
@@ -182,7 +211,8 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Resul
     let hand_written = matches!(side, Side::Asp { .. });
     let solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args };
-    let mut answer = solve_program(&p.program, &opts, None, p.desc.as_ref())
+    let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
+    let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.
     if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().chain(&m.actions).all(Vec::is_empty)) {

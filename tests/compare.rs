@@ -69,6 +69,20 @@ fn hand_written_sides_count_histories_and_keep_to_the_interface() {
 }
 
 #[test]
+fn the_manipulation_pair_is_compared_on_a_scene() {
+    // The hand-written side shows actions only, so the sides compare as plans; with the
+    // ground-truth externals (PRE) instance 1 needs 2 steps.
+    let v = compare("encodings/manipulation.cp", "encodings/manipulation.lp", &["--scene", "scenes/instance1.toml", "--externals"]);
+    assert_eq!((&v["equivalent"], &v["plans_only"]), (&true.into(), &true.into()), "{v}");
+    assert_eq!(v["a"]["maxstep"], 2, "{v}");
+    assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "{v}");
+    // Without the stacking check the encoding allows plans PRE forbids.
+    let v = compare("encodings/manipulation.cp", "tests/data/manipulation-no-stacking-check.lp", &["--scene", "scenes/instance1.toml", "--externals"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    assert!(v["only_in_b"].is_object(), "{v}");
+}
+
+#[test]
 fn split_bodies_keep_the_histories() {
     for q in ["0", "1", "4", "5"] {
         let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);

@@ -8,7 +8,6 @@ use causeway::cplus::read::read_description;
 use causeway::cplus::translate::{Encoding, Program, translate};
 use causeway::oracle::Oracle;
 use causeway::perception::{GroundTruth, Scene, session};
-use causeway::planning::plan::Loc;
 use causeway::planning::problem::Problem;
 use causeway::solve::{OracleCalls, SolveOptions, solve};
 use std::cell::RefCell;
@@ -18,21 +17,7 @@ use std::rc::Rc;
 
 fn lp_program(problem: &Problem) -> Program {
     let text = std::fs::read_to_string("encodings/manipulation.lp").unwrap();
-    let mut facts = String::new();
-    for (o, (l, r)) in &problem.initial.objects {
-        facts.push_str(&format!("obj({o}). init({o},{l},{r}).\n"));
-    }
-    for c in problem.grid.cells() {
-        facts.push_str(&format!("cell({c}).\n"));
-    }
-    for g in &problem.goal {
-        if let Some(l) = &g.at {
-            facts.push_str(&format!("goal_at({},{l}).\n", g.obj));
-        }
-        if let Some(r) = g.ori {
-            facts.push_str(&format!("goal_ori({},{r}).\n", g.obj));
-        }
-    }
+    let facts = problem.to_asp_facts();
     let part = |name: &str| {
         let start = text.find(&format!("#program {name}")).unwrap();
         let body = &text[start..];
@@ -55,16 +40,7 @@ fn the_hand_written_encoding_gives_the_same_plans_as_the_c_plus_domain() {
         let (scene, placed) = Scene::load(Path::new(scene_file), &db).unwrap();
         let truth = GroundTruth::new(&db, &scene, &placed);
         // The true state under the task's names, which the ground truth oracle knows.
-        let mut problem = Problem { grid: scene.grid, initial: Default::default(), goal: Vec::new() };
-        for (p, (name, _)) in placed.iter().zip(&truth.names) {
-            problem.initial.objects.insert(name.clone(), (Loc::Cell(p.cell), p.orientation));
-        }
-        problem.goal = scene
-            .task
-            .goal
-            .iter()
-            .map(|g| causeway::planning::problem::GoalItem { obj: g.object.clone(), at: g.cell.map(Loc::Cell).or(g.on.clone().map(Loc::On)), ori: g.orientation })
-            .collect();
+        let problem = Problem::true_state(&scene, &placed, &truth.names).unwrap();
         let dir = std::env::temp_dir().join(format!("causeway-lp-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let pfile = dir.join("problem.cp");

@@ -2,8 +2,11 @@
 
 use super::solve::{EncodingArg, Format, parse_maxstep};
 use super::EXIT_INPUT;
-use crate::compare::{CompareError, Comparison, Request, Side, SideReport, compare};
-use crate::solve::History;
+use crate::compare::{CompareError, Comparison, Instance, Request, Side, SideReport, compare};
+use crate::planning::problem::Problem;
+use crate::solve::{History, OracleCalls};
+use std::cell::RefCell;
+use std::rc::Rc;
 use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
@@ -33,6 +36,14 @@ pub struct CompareArgs {
     pub encoding_b: EncodingArg,
     #[arg(long, value_parser = super::seconds)]
     pub timeout: Option<f64>,
+    /// Solve both sides on this scene's problem (the manipulation domain): the true state as
+    /// C+ for C+ sides, as facts for hand-written ones.
+    #[arg(long)]
+    pub scene: Option<PathBuf>,
+    /// With --scene: answer the external predicates from the scene's true geometry (PRE);
+    /// without, they are false (NONE).
+    #[arg(long, requires = "scene")]
+    pub externals: bool,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
 }
@@ -47,7 +58,20 @@ pub fn run(args: CompareArgs) -> ExitCode {
     };
     let a = Side::from_path(&args.a, args.encoding_a.into());
     let b = Side::from_path(&args.b, args.encoding_b.into());
-    let req = Request { query: args.query.as_deref(), maxstep, models: args.models, timeout: args.timeout.map(Duration::from_secs_f64) };
+    let instance = match args.scene.as_deref().map(|s| scene_instance(s, args.externals)).transpose() {
+        Ok(i) => i,
+        Err(e) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(EXIT_INPUT);
+        }
+    };
+    let req = Request {
+        instance: instance.as_ref(),
+        query: args.query.as_deref(),
+        maxstep,
+        models: args.models,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+    };
     let c = match compare(&a, &b, &req) {
         Ok(c) => c,
         Err(CompareError::Input(e)) => {
@@ -76,10 +100,31 @@ fn side_json(s: &SideReport) -> serde_json::Value {
     })
 }
 
+/// A scene's true problem for both sides, and the ground-truth oracle if `externals`.
+fn scene_instance(scene_file: &std::path::Path, externals: bool) -> Result<Instance, String> {
+    use crate::oracle::Oracle;
+    use crate::perception::{GroundTruth, Scene, session};
+    let (db, _) = session::builtin();
+    let (scene, placed) = Scene::load(scene_file, &db).map_err(|e| format!("{}: {e}", scene_file.display()))?;
+    // The oracle outlives this call inside the closure; one database per process.
+    let db: &'static crate::perception::ModelDb = Box::leak(Box::new(db.as_ref().clone()));
+    let names = GroundTruth::new(db, &scene, &placed).names;
+    let problem = Problem::true_state(&scene, &placed, &names)?;
+    let dir = std::env::temp_dir().join(format!("causeway-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let file = dir.join(format!("{}.cp", crate::planning::run::scene_name(scene_file)));
+    std::fs::write(&file, problem.to_cplus(&scene_file.display().to_string(), externals)).map_err(|e| format!("{}: {e}", file.display()))?;
+    let oracle_predicates = if externals { vec![("unstackable_ext".to_string(), 4), ("reach_blocked_ext".to_string(), 6)] } else { Vec::new() };
+    let oracle: Option<Box<dyn Fn() -> Rc<RefCell<OracleCalls>>>> = externals.then(|| {
+        Box::new(move || Rc::new(RefCell::new(OracleCalls::new(Box::new(GroundTruth::new(db, &scene, &placed)) as Box<dyn Oracle>)))) as Box<dyn Fn() -> _>
+    });
+    Ok(Instance { cplus: vec![file], facts: problem.to_asp_facts(), oracle_predicates, oracle })
+}
+
 fn to_json(c: &Comparison) -> serde_json::Value {
     let plan = |h: &Option<History>| h.as_ref().map(|m| json!({"states": m.states, "actions": m.actions}));
     json!({
-        "equivalent": c.equivalent, "decided": c.decided, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal,
+        "equivalent": c.equivalent, "decided": c.decided, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal, "plans_only": c.plans_only,
         "a": side_json(&c.a), "b": side_json(&c.b),
         "only_in_a": plan(&c.only_in_a), "only_in_b": plan(&c.only_in_b),
     })
@@ -102,6 +147,9 @@ fn print_text(c: &Comparison) {
     println!();
     let of = if c.decided { "" } else { " (of the models found)" };
     println!("plans equal: {}   histories equal: {}{of}", c.plans_equal, c.histories_equal);
+    if c.plans_only {
+        println!("(a side shows actions only: compared as sets of plans)");
+    }
     if c.equivalent {
         println!("EQUIVALENT");
     } else if c.decided {

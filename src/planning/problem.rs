@@ -48,6 +48,37 @@ impl Problem {
         Ok(Problem { grid: scene.grid, initial, goal })
     }
 
+    /// The problem as the scene truly is: every placed object in its cell and orientation,
+    /// under the task's names (`names`, as the ground-truth oracle gives them).
+    pub fn true_state(scene: &Scene, placed: &[crate::perception::Placed], names: &[(String, usize)]) -> Result<Problem, String> {
+        let mut initial = State::default();
+        for (p, (name, _)) in placed.iter().zip(names) {
+            initial.objects.insert(name.clone(), (Loc::Cell(p.cell), p.orientation));
+        }
+        Ok(Problem { grid: scene.grid, initial, goal: goal_of(scene)? })
+    }
+
+    /// The problem as the facts `encodings/manipulation.lp` reads: `obj(O). cell(C).
+    /// init(O,L,R). goal_at(O,L). goal_ori(O,R).`
+    pub fn to_asp_facts(&self) -> String {
+        let mut s = String::new();
+        for (o, (l, r)) in &self.initial.objects {
+            let _ = writeln!(s, "obj({o}). init({o},{l},{r}).");
+        }
+        for c in self.grid.cells() {
+            let _ = writeln!(s, "cell({c}).");
+        }
+        for g in &self.goal {
+            if let Some(l) = &g.at {
+                let _ = writeln!(s, "goal_at({},{l}).", g.obj);
+            }
+            if let Some(r) = g.ori {
+                let _ = writeln!(s, "goal_ori({},{r}).", g.obj);
+            }
+        }
+        s
+    }
+
     /// The problem as C+: objects, cells, and a query from the initial state to the goal.
     /// Without `externals` the two external predicates are defined as empty ASP predicates,
     /// so the laws that use them ground to nothing: planning without perception.
