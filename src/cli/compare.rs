@@ -105,7 +105,7 @@ fn scene_instance(scene_file: &std::path::Path, externals: bool) -> Result<Insta
     use crate::oracle::Oracle;
     use crate::perception::{GroundTruth, Scene, session};
     let (db, _) = session::builtin();
-    let (scene, placed) = Scene::load(scene_file, &db).map_err(|e| format!("{}: {e}", scene_file.display()))?;
+    let (scene, placed) = Scene::load(scene_file, &db).map_err(|e| e.to_string())?;
     // The oracle outlives this call inside the closure; one database per process.
     let db: &'static crate::perception::ModelDb = Box::leak(Box::new(db.as_ref().clone()));
     let names = GroundTruth::new(db, &scene, &placed).names;
