@@ -1,10 +1,10 @@
 """Queries with their own maxstep (no --maxstep override): `maxstep :: N`, `maxstep :: lo..hi` and
 `maxstep :: lo..infinity`, against brute force. usage: python3 check_inline.py"""
-import os, shutil, sys, json, subprocess
+import os, sys, json, subprocess
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from domains import DOMAINS
 import domains2, domains3, domains4, domains5, domains6, domains7  # noqa
-from harness import CAUSEWAY, decode, WORK
+from harness import CAUSEWAY, decode, finish, WORK
 from bruteforce import canon
 agree = differ = 0
 for name, cp, build, queries in DOMAINS:
@@ -40,9 +40,4 @@ for name, cp, build, queries in DOMAINS:
             else:
                 differ += 1
                 print(f'DIFF {name} q{lab} maxstep :: {spec}: brute n={want_n} {len(want)}, causeway {js["result"]} n={js["maxstep"]} {len(got)}')
-print(f'{agree} agree, {differ} differ')
-if differ:
-    print(f'the .cp files are in {WORK}')
-else:
-    shutil.rmtree(WORK, ignore_errors=True)
-sys.exit(1 if differ else 0)
+finish(agree, differ)

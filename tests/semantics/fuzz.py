@@ -59,6 +59,60 @@ class G:
         return node, f'({s1} {op} {s2})'
 
 
+def shared_law(k, g, fhead, actf):
+    """The law kinds both generators draw, as (.cp line, law data); None for a kind of the
+    caller's own. `fhead(dynamic)` and `actf()` give a head and an action formula, as pairs of
+    data and text."""
+    if k == 'static':
+        (h, hs), (f, fs) = fhead(False), g.formula(2, False)
+        return f'caused {hs} if {fs}.', ('caused', h, f, None)
+    elif k == 'dyn':
+        (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(2, True)
+        return f'caused {hs} if {fs} after {as_}.', ('caused', h, f, a)
+    elif k == 'causes':
+        (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(2, False)
+        return f'{as_} causes {hs} if {fs}.', ('caused', h, TRUE, And(a, f))
+    elif k == 'may':
+        (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(1, False)
+        return f'{as_} may cause {hs} if {fs}.', ('caused', h, A(*h), And(a, f))
+    elif k == 'nonexec':
+        (a, as_), (f, fs) = actf(), g.formula(2, False)
+        return f'nonexecutable {as_} if {fs}.', ('caused', None, TRUE, And(a, f))
+    elif k == 'constraint':
+        f, fs = g.formula(2, False)
+        return f'constraint {fs}.', ('caused', None, Nt(f), None)
+    elif k == 'constraint_after':
+        (f, fs), (a, as_) = g.formula(1, False), g.formula(2, True)
+        return f'constraint {fs} after {as_}.', ('caused', None, Nt(f), a)
+    elif k == 'default':
+        (h, hs), (f, fs) = fhead(False), g.formula(2, False)
+        return f'default {hs} if {fs}.', ('default', h, f, None)
+    elif k == 'always':
+        f, fs = g.formula(2, True)
+        return f'always {fs}.', ('caused', None, TRUE, Nt(f))
+    elif k == 'default_after':
+        (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(1, True)
+        return f'default {hs} if {fs} after {as_}.', ('default', h, f, a)
+    return None
+
+
+def add_laws(d, laws):
+    """The generated laws into the evaluator's domain."""
+    for kind, h, f, a in laws:
+        if kind == 'caused':
+            d.caused(h, f, a)
+        else:
+            d.default(h, f, a)
+
+
+def mixed_item(g, r):
+    """A query item joining a formula at 0 and one at maxstep: (.cp text, evaluator item)."""
+    (f1, s1), (f2, s2) = g.formula(1, False), g.formula(1, False)
+    op = r.choice(['&', '++', '->>', '<->'])
+    node = {'&': And, '++': Or, '->>': Imp, '<->': Iff}[op](At(0, f1), At('max', f2))
+    return f'((0: {s1}) {op} (maxstep: {s2}))', (0, node)
+
+
 def gen(seed):
     r = random.Random(seed)
     with_mv = r.random() < 0.5
@@ -122,46 +176,14 @@ def gen(seed):
         k = r.choice(['static', 'dyn', 'causes', 'causes', 'may', 'nonexec', 'constraint',
                       'constraint_after', 'default', 'action_static', 'always', 'possibly',
                       'exo_if', 'inertial_if', 'default_after'])
-        if k == 'static':
-            (h, hs), (f, fs) = fhead(False), g.formula(2, False)
-            lines.append(f'caused {hs} if {fs}.')
-            laws.append(('caused', h, f, None))
-        elif k == 'dyn':
-            (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(2, True)
-            lines.append(f'caused {hs} if {fs} after {as_}.')
-            laws.append(('caused', h, f, a))
-        elif k == 'causes':
-            (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(2, False)
-            lines.append(f'{as_} causes {hs} if {fs}.')
-            laws.append(('caused', h, TRUE, And(a, f)))
-        elif k == 'may':
-            (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(1, False)
-            lines.append(f'{as_} may cause {hs} if {fs}.')
-            laws.append(('caused', h, A(*h), And(a, f)))
-        elif k == 'nonexec':
-            (a, as_), (f, fs) = actf(), g.formula(2, False)
-            lines.append(f'nonexecutable {as_} if {fs}.')
-            laws.append(('caused', None, TRUE, And(a, f)))
-        elif k == 'constraint':
-            f, fs = g.formula(2, False)
-            lines.append(f'constraint {fs}.')
-            laws.append(('caused', None, Nt(f), None))
-        elif k == 'constraint_after':
-            (f, fs), (a, as_) = g.formula(1, False), g.formula(2, True)
-            lines.append(f'constraint {fs} after {as_}.')
-            laws.append(('caused', None, Nt(f), a))
-        elif k == 'default':
-            (h, hs), (f, fs) = fhead(False), g.formula(2, False)
-            lines.append(f'default {hs} if {fs}.')
-            laws.append(('default', h, f, None))
+        shared = shared_law(k, g, fhead, actf)
+        if shared:
+            lines.append(shared[0])
+            laws.append(shared[1])
         elif k == 'action_static':
             (h, hs), (f, fs) = ahead(), g.formula(2, True)
             lines.append(f'caused {hs} if {fs}.')
             laws.append(('caused', h, f, None))
-        elif k == 'always':
-            f, fs = g.formula(2, True)
-            lines.append(f'always {fs}.')
-            laws.append(('caused', None, TRUE, Nt(f)))
         elif k == 'possibly':
             (h, hs), (f, fs) = (ahead() if r.random() < 0.5 else fhead(False)), g.formula(2, r.random() < 0.5)
             if h[0] not in ACTS + [NXA]:
@@ -180,10 +202,6 @@ def gen(seed):
             lines.append(f'inertial {c} if {fs}.')
             for v in BOOL:
                 laws.append(('default', (c, v), TRUE, And(A(c, v), f)))
-        elif k == 'default_after':
-            (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(1, True)
-            lines.append(f'default {hs} if {fs} after {as_}.')
-            laws.append(('default', h, f, a))
 
     def build():
         d = Domain(f'fz{seed}')
@@ -193,11 +211,7 @@ def gen(seed):
         d.const('a', 'exo').const('b', 'exo')
         if with_x:
             d.const('x', 'action')
-        for kind, h, f, a in laws:
-            if kind == 'caused':
-                d.caused(h, f, a)
-            else:
-                d.default(h, f, a)
+        add_laws(d, laws)
         return d
 
     # queries
@@ -207,11 +221,9 @@ def gen(seed):
         for _ in range(r.randint(1, 2)):
             st = r.choice([0, 'max', 1, 'mixed'])
             if st == 'mixed':
-                (f1, s1), (f2, s2) = g.formula(1, False), g.formula(1, False)
-                op = r.choice(['&', '++', '->>', '<->'])
-                node = {'&': And, '++': Or, '->>': Imp, '<->': Iff}[op](At(0, f1), At('max', f2))
-                items_cp.append(f'((0: {s1}) {op} (maxstep: {s2}))')
-                items_py.append((0, node))
+                cp, py = mixed_item(g, r)
+                items_cp.append(cp)
+                items_py.append(py)
             else:
                 f, fs = g.formula(1, st != 'max' and r.random() < 0.3)
                 stc = 'maxstep' if st == 'max' else str(st)

@@ -6,6 +6,7 @@ Atoms: literals, c=v, c\\=v, c=d, c\\=d, c>v, c<d, k=c, k\\=v, m=v, m=c, m\\=non
 Queries: items at 0, 1, maxstep, maxstep-1 and stamped comparisons (0: c) = (maxstep: c)."""
 import random
 from bruteforce import *
+from fuzz import add_laws, mixed_item, shared_law
 
 BOOLF = ['p', 'q', 's']
 CV = ['0', '1', '2']
@@ -132,47 +133,15 @@ def gen(seed):
         k = r.choice(['static', 'static', 'dyn', 'causes', 'causes', 'may', 'nonexec', 'constraint',
                       'constraint_after', 'default', 'action_static', 'action_static', 'always',
                       'exo_fluent', 'rigid_static', 'default_after'])
-        if k == 'static':
-            (h, hs), (f, fs) = fhead(False), g.formula(2, False)
-            lines.append(f'caused {hs} if {fs}.')
-            laws.append(('caused', h, f, None))
-        elif k == 'dyn':
-            (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(2, True)
-            lines.append(f'caused {hs} if {fs} after {as_}.')
-            laws.append(('caused', h, f, a))
-        elif k == 'causes':
-            (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(2, False)
-            lines.append(f'{as_} causes {hs} if {fs}.')
-            laws.append(('caused', h, TRUE, And(a, f)))
-        elif k == 'may':
-            (a, as_), (h, hs), (f, fs) = actf(), fhead(True), g.formula(1, False)
-            lines.append(f'{as_} may cause {hs} if {fs}.')
-            laws.append(('caused', h, A(*h), And(a, f)))
-        elif k == 'nonexec':
-            (a, as_), (f, fs) = actf(), g.formula(2, False)
-            lines.append(f'nonexecutable {as_} if {fs}.')
-            laws.append(('caused', None, TRUE, And(a, f)))
-        elif k == 'constraint':
-            f, fs = g.formula(2, False)
-            lines.append(f'constraint {fs}.')
-            laws.append(('caused', None, Nt(f), None))
-        elif k == 'constraint_after':
-            (f, fs), (a, as_) = g.formula(1, False), g.formula(2, True)
-            lines.append(f'constraint {fs} after {as_}.')
-            laws.append(('caused', None, Nt(f), a))
-        elif k == 'default':
-            (h, hs), (f, fs) = fhead(False), g.formula(2, False)
-            lines.append(f'default {hs} if {fs}.')
-            laws.append(('default', h, f, None))
+        shared = shared_law(k, g, fhead, actf)
+        if shared:
+            lines.append(shared[0])
+            laws.append(shared[1])
         elif k == 'action_static':
             (h, hs), (f, fs) = ahead(), g.formula(2, True)
             kw = r.choice(['caused', 'default'])
             lines.append(f'{kw} {hs} if {fs}.')
             laws.append(('caused' if kw == 'caused' else 'default', h, f, None))
-        elif k == 'always':
-            f, fs = g.formula(2, True)
-            lines.append(f'always {fs}.')
-            laws.append(('caused', None, TRUE, Nt(f)))
         elif k == 'exo_fluent':
             c = r.choice(['p', 'c'])
             f, fs = g.formula(1, False)
@@ -183,10 +152,6 @@ def gen(seed):
             f, fs = g.formula(1, False, rigid_only=True)
             lines.append(f'constraint {fs}.')
             laws.append(('caused', None, Nt(f), None))
-        elif k == 'default_after':
-            (h, hs), (f, fs), (a, as_) = fhead(True), g.formula(1, False), g.formula(1, True)
-            lines.append(f'default {hs} if {fs} after {as_}.')
-            laws.append(('default', h, f, a))
 
     def build():
         d = Domain(f'fy{seed}')
@@ -194,11 +159,7 @@ def gen(seed):
         d.const('d', 'sd', DV).const('k', 'rigid', CV)
         d.const('a', 'exo').const('b', 'exo').const('m', 'exo', MV).const('x', 'action')
         d.exogenous('k')
-        for kind, h, f, a in laws:
-            if kind == 'caused':
-                d.caused(h, f, a)
-            else:
-                d.default(h, f, a)
+        add_laws(d, laws)
         return d
 
     queries = [('0', '', [], (0, 1, 2))]
@@ -208,11 +169,9 @@ def gen(seed):
         for _ in range(r.randint(1, 2)):
             st = r.choice([0, 1, 'max', ('max', -1), 'mixed', 'cmp'])
             if st == 'mixed':
-                (f1, s1), (f2, s2) = g.formula(1, False), g.formula(1, False)
-                op = r.choice(['&', '++', '->>', '<->'])
-                node = {'&': And, '++': Or, '->>': Imp, '<->': Iff}[op](At(0, f1), At('max', f2))
-                items_cp.append(f'((0: {s1}) {op} (maxstep: {s2}))')
-                items_py.append((0, node))
+                cp, py = mixed_item(g, r)
+                items_cp.append(cp)
+                items_py.append(py)
             elif st == 'cmp':
                 c1, c2 = r.choice([('c', 'c'), ('c', 'd'), ('d', 'd')])
                 op = r.choice(['=', '!='])

@@ -1,6 +1,6 @@
 """Run causeway on a .cp file and decode its JSON models into assignments comparable with
 bruteforce.Domain.models()."""
-import json, subprocess, os, tempfile
+import json, os, shutil, subprocess, sys, tempfile
 from bruteforce import canon, BOOL
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -19,6 +19,27 @@ def run_causeway(cp_path, label, n, encoding='standard'):
         return json.loads(p.stdout), p.stderr.strip(), cmd
     except json.JSONDecodeError:
         return None, (p.stdout + p.stderr).strip(), cmd
+
+
+def value(c, vals, seen, where):
+    """The value of c among the atoms `seen` at one time: a false Boolean and `none` are not
+    listed."""
+    v = seen.get(c)
+    if v is None:
+        v = 'false' if vals == BOOL else ('none' if 'none' in vals else None)
+    if v is None or v not in vals:
+        raise ValueError(f'no/bad value for {where}: {v}')
+    return v
+
+
+def finish(agree, differ):
+    """Report, keep the generated files only when something differs, and exit accordingly."""
+    print(f'{agree} agree, {differ} differ')
+    if differ:
+        print(f'the .cp files are in {WORK}')
+    else:
+        shutil.rmtree(WORK, ignore_errors=True)
+    sys.exit(1 if differ else 0)
 
 
 def decode(dom, n, m):
@@ -57,12 +78,7 @@ def decode(dom, n, m):
                 if c in seen and seen[c] != I[k]:
                     raise ValueError(f'rigid {c} changes')
                 continue
-            v = seen.get(c)
-            if v is None:
-                v = 'false' if vals == BOOL else ('none' if 'none' in vals else None)
-            if v is None or v not in vals:
-                raise ValueError(f'no/bad value for {c} at {t}: {v}')
-            I[k] = v
+            I[k] = value(c, vals, seen, f'{c} at {t}')
     for t in range(n):
         seen = parse(actions[t], t, 'action')
         for c in seen:
@@ -72,12 +88,7 @@ def decode(dom, n, m):
             kind, vals, _ = dom.consts[c]
             if not dom.is_action(c):
                 continue
-            v = seen.get(c)
-            if v is None:
-                v = 'false' if vals == BOOL else ('none' if 'none' in vals else None)
-            if v is None or v not in vals:
-                raise ValueError(f'no/bad value for action {c} at {t}: {v}')
-            I[(c, t)] = v
+            I[(c, t)] = value(c, vals, seen, f'action {c} at {t}')
     return canon(I)
 
 

@@ -4,12 +4,12 @@ each exact maxstep in every --encoding, and the first length of the ranged query
 usage: python3 tests/semantics/run.py [-v] [--fuzz N] [--fuzz2 N] [--seed0 S] [--enc standard,pairwise,unprojected]
                               [--norange] [--ns 4,5] [domain-name-substring ...]
 (default: the hand-written domains, fuzz seeds 0..199 and fuzz2 seeds 0..99)"""
-import os, shutil, sys
+import os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from domains import DOMAINS
 import domains2, domains3, domains4, domains5, domains6, domains7  # noqa: register more domains
 import fuzz, fuzz2
-from harness import run_causeway, decode, show, WORK
+from harness import run_causeway, decode, show, finish, WORK
 from bruteforce import canon
 
 args = sys.argv[1:]
@@ -93,9 +93,4 @@ for name, cp, build, queries in ALL:
                 print('     ' + ' '.join(cmd))
             else:
                 compare(name, lab, f'range {lo}..{hi}', dom, first, bfs[first] if first is not None else set(), js, err, cmd)
-print(f'{agree} agree, {differ} differ')
-if differ:
-    print(f'the .cp files are in {WORK}')
-else:
-    shutil.rmtree(WORK, ignore_errors=True)
-sys.exit(1 if differ else 0)
+finish(agree, differ)
