@@ -116,8 +116,9 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let b = run_side(b, prepared_b, &maxstep, req)?;
     let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
-    let plans_equal = plans(&a) == plans(&b);
-    let histories_equal = histories(&a) == histories(&b);
+    let (plans_a, plans_b, histories_a, histories_b) = (plans(&a), plans(&b), histories(&a), histories(&b));
+    let plans_equal = plans_a == plans_b;
+    let histories_equal = histories_a == histories_b;
     let answered = [&a, &b].iter().all(|s| s.answer.outcome != Outcome::Unknown);
     let same_answer = a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep;
     // Shortest lengths are exact (the shorter ones are proven empty), so a different result or
@@ -128,18 +129,17 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
-    let first_missing = |x: &SideReport, y: &SideReport| {
+    let first_missing = |x: &SideReport, ys: &BTreeSet<Vec<Vec<String>>>, yh: &BTreeSet<(Vec<Vec<String>>, Vec<Vec<String>>)>| {
         if !decided || equivalent {
             return None;
         }
-        let (ys, yh) = (plans(y), if plans_only { BTreeSet::new() } else { histories(y) });
         let models = &x.answer.models;
         let history_missing = |m: &&History| !plans_only && !yh.contains(&(m.states.clone(), m.actions.clone()));
         models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(history_missing)).cloned()
     };
     Ok(Comparison {
-        only_in_a: first_missing(&a, &b),
-        only_in_b: first_missing(&b, &a),
+        only_in_a: first_missing(&a, &plans_b, &histories_b),
+        only_in_b: first_missing(&b, &plans_a, &histories_a),
         a,
         b,
         equivalent,

@@ -108,13 +108,13 @@ fn scene_instance(scene_file: &std::path::Path, externals: bool) -> Result<Insta
     let (scene, placed) = Scene::load(scene_file, &db).map_err(|e| e.to_string())?;
     // The oracle outlives this call inside the closure; one database per process.
     let db: &'static crate::perception::ModelDb = Box::leak(Box::new(db.as_ref().clone()));
-    let names = GroundTruth::new(db, &scene, &placed).names;
-    let problem = Problem::true_state(&scene, &placed, &names)?;
+    let truth = GroundTruth::new(db, &scene, &placed);
+    let problem = Problem::true_state(&scene, &placed, &truth.names)?;
     let dir = std::env::temp_dir().join(format!("causeway-compare-{}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let file = dir.join(format!("{}.cp", crate::planning::run::scene_name(scene_file)));
     std::fs::write(&file, problem.to_cplus(&scene_file.display().to_string(), externals)).map_err(|e| format!("{}: {e}", file.display()))?;
-    let oracle_predicates = if externals { vec![("unstackable_ext".to_string(), 4), ("reach_blocked_ext".to_string(), 6)] } else { Vec::new() };
+    let oracle_predicates = if externals { truth.predicates() } else { Vec::new() };
     let oracle: Option<Box<dyn Fn() -> Rc<RefCell<OracleCalls>>>> = externals.then(|| {
         Box::new(move || Rc::new(RefCell::new(OracleCalls::new(Box::new(GroundTruth::new(db, &scene, &placed)) as Box<dyn Oracle>)))) as Box<dyn Fn() -> _>
     });

@@ -207,8 +207,9 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     let mut answer = match solve(&p.desc, &p.program, &opts, None) {
         Ok(a) => a,
         Err(e) => {
-            eprintln!("causeway: {}{e}", if matches!(e, SolveError::Clingo(_) | SolveError::Oracle(_)) { "internal error: " } else { "" });
-            return ExitCode::from(exit_code(&e));
+            let code = exit_code(&e);
+            eprintln!("causeway: {}{e}", if code == EXIT_INTERNAL { "internal error: " } else { "" });
+            return ExitCode::from(code);
         }
     };
     answer.stats.translate_s = p.translate_s;
