@@ -509,9 +509,7 @@ impl<'a> Checker<'a> {
             return Some(ShowPattern { show, constant: None, args: Vec::new(), value: None });
         }
         let Some(&id) = self.const_ids.get(&(name.to_string(), args.len())) else {
-            let known = self.const_ids.keys().any(|(n, _)| n == name);
-            let what = if known { format!("`{name}` takes a different number of arguments") } else { format!("`{name}` is not a declared constant") };
-            self.diags.error(atom.span, what);
+            self.undeclared(atom.span, name, args.len(), false);
             return None;
         };
         let mut pattern_term = |e: &Expr| -> Option<Option<Value>> {

@@ -1,6 +1,6 @@
 % A show pattern must name a declared constant with its arity, and take variables or objects.
-% expect-error: 8:10 `c` takes a different number of arguments
-% expect-error: 9:10 `d` is not a declared constant
+% expect-error: 8:10 `c` takes 1 argument, not 0
+% expect-error: 9:10 undeclared identifier `d`
 % expect-error: 10:11 a show pattern takes variables or objects here
 :- sorts s.
 :- objects o :: s.
