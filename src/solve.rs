@@ -65,8 +65,17 @@ pub struct History {
 /// (`fire(jet1,force(x)=1)`), not beside it, and only the atoms `:- show` / `:- hide` leave.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Listing {
-    pub states: Vec<Vec<String>>,
+    /// The states `:- show` / `:- hide` leave; `None` when the description has no such
+    /// pattern and the states are listed whole (every model would copy them for nothing).
+    shown_states: Option<Vec<Vec<String>>>,
     pub actions: Vec<Vec<String>>,
+}
+
+impl History {
+    /// The states as the listing prints them.
+    pub fn listed_states(&self) -> &[Vec<String>] {
+        self.listing.shown_states.as_deref().unwrap_or(&self.states)
+    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -1079,7 +1088,7 @@ impl Decoder {
         }
         let listed = |xs: &[Rc<Shown>]| xs.iter().filter(|a| a.listed).cloned().collect::<Vec<_>>();
         let listing = Listing {
-            states: states.iter().map(|xs| texts(&listed(xs))).collect(),
+            shown_states: (!self.shows.is_empty()).then(|| states.iter().map(|xs| texts(&listed(xs))).collect()),
             actions: actions.iter().map(|xs| Self::listing(&listed(xs))).collect(),
         };
         History { states: states.iter().map(|xs| texts(xs)).collect(), actions: actions.iter().map(|xs| texts(xs)).collect(), listing }

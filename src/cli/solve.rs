@@ -319,7 +319,7 @@ fn print_text(label: &str, a: &Answer, stats: bool) {
     }
     for (i, m) in a.models.iter().enumerate() {
         println!("\nSolution {}:\n", i + 1);
-        for (t, state) in m.listing.states.iter().enumerate() {
+        for (t, state) in m.listed_states().iter().enumerate() {
             println!("{t}:  {}\n", state.join("  "));
             if let Some(acts) = m.listing.actions.get(t) {
                 println!("ACTIONS:  {}\n", acts.join("  "));
