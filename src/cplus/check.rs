@@ -892,10 +892,7 @@ impl<'a> Checker<'a> {
                 }
                 BinOp::Iff => {
                     let (x, y) = (self.formula(a, sc)?, self.formula(b, sc)?);
-                    Some(and(
-                        Formula::Or(vec![Formula::Not(Box::new(x.clone())), y.clone()]),
-                        Formula::Or(vec![Formula::Not(Box::new(y)), x]),
-                    ))
+                    Some(Formula::Iff(Box::new(x), Box::new(y)))
                 }
                 BinOp::Stamp => {
                     if !sc.allow_stamps {
@@ -1323,6 +1320,10 @@ fn walk_atoms(f: &Formula, g: &mut impl FnMut(ConstId), into_stamps: bool) {
         Formula::Not(x) | Formula::At(_, x) => walk_atoms(x, g, into_stamps),
         Formula::Quant { body, .. } => walk_atoms(body, g, into_stamps),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| walk_atoms(x, g, into_stamps)),
+        Formula::Iff(x, y) => {
+            walk_atoms(x, g, into_stamps);
+            walk_atoms(y, g, into_stamps);
+        }
         Formula::True | Formula::False => {}
     }
 }

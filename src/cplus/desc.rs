@@ -134,6 +134,9 @@ pub enum Formula {
     Not(Box<Formula>),
     And(Vec<Formula>),
     Or(Vec<Formula>),
+    /// `F <-> G`, kept whole: expanded into `(¬F ∨ G) ∧ (¬G ∨ F)` each side would appear twice,
+    /// and a chain of n equivalences 2^n times.
+    Iff(Box<Formula>, Box<Formula>),
     Quant { forall: bool, vars: Vec<(String, Domain)>, body: Box<Formula> },
     /// `k: F`, in queries only.
     At(Term, Box<Formula>),

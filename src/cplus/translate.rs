@@ -730,16 +730,18 @@ impl Translator<'_> {
                     Formula::Or(xs) => (xs, false),
                     _ => unreachable!(),
                 };
-                let timeless = self.is_timeless(f);
-                let a = self.aux_atom(f, timeless, out.part);
-                for x in xs {
-                    let mut b = Vec::new();
-                    self.compile(x, !neg, Mode::Plain, times, &mut b, out);
-                    let b = self.complete_for(f, b);
-                    let rule = format!("{a} :- {}.", b.join(", "));
-                    if timeless { self.timeless.push(rule) } else { out.rules.push(rule) }
-                }
+                let a = self.define(f, out, |me, out| {
+                    xs.iter().map(|x| me.literals(x, !neg, times, out)).collect()
+                });
                 body.push(self.wrap(&a, mode, &constants_of(f)));
+            }
+            Formula::Iff(x, y) => {
+                // Each side is defined once, so a chain of equivalences stays linear.
+                let a = self.define(f, out, |me, out| {
+                    let [x, y] = [x, y].map(|side| me.define(side, out, |me, out| vec![me.literals(side, true, times, out)]));
+                    vec![vec![x.clone(), y.clone()], vec![format!("not {x}"), format!("not {y}")]]
+                });
+                body.push(if positive { self.wrap(&a, mode, &constants_of(f)) } else { format!("not {a}") });
             }
             Formula::Quant { forall, vars, body: inner } => {
                 let renamed = self.rename(vars, inner);
@@ -750,13 +752,7 @@ impl Translator<'_> {
                 } else {
                     // ∀ = ¬∃¬, or ¬∃: an auxiliary atom for the existential, negated.
                     let ex = Formula::Quant { forall: false, vars: vars.clone(), body: Box::new(inner.clone()) };
-                    let timeless = self.is_timeless(&ex);
-                    let a = self.aux_atom(&ex, timeless, out.part);
-                    let mut b = Vec::new();
-                    self.compile(inner, !*forall, Mode::Plain, times, &mut b, out);
-                    let b = self.complete_for(&ex, b);
-                    let rule = format!("{a} :- {}.", b.join(", "));
-                    if timeless { self.timeless.push(rule) } else { out.rules.push(rule) }
+                    let a = self.define(&ex, out, |me, out| vec![me.literals(inner, !*forall, times, out)]);
                     body.push(format!("not {a}"));
                 }
             }
@@ -879,6 +875,26 @@ impl Translator<'_> {
 
     /// An auxiliary atom over the free variables of `f`, and the step when its definition
     /// depends on the state (atoms defined in `step(t)` must be new at every step).
+    /// The literals of `f` (or of its negation) as a body of their own.
+    fn literals(&mut self, f: &Formula, positive: bool, times: &Times, out: &mut Out) -> Vec<String> {
+        let mut b = Vec::new();
+        self.compile(f, positive, Mode::Plain, times, &mut b, out);
+        b
+    }
+
+    /// A new auxiliary atom standing for `f`, true when one of the bodies `make` gives holds.
+    /// The atom is named before `make` runs, so outer atoms number before inner ones.
+    fn define(&mut self, f: &Formula, out: &mut Out, make: impl FnOnce(&mut Self, &mut Out) -> Vec<Vec<String>>) -> String {
+        let timeless = self.is_timeless(f);
+        let a = self.aux_atom(f, timeless, out.part);
+        for b in make(self, out) {
+            let b = self.complete_for(f, b);
+            let rule = format!("{a} :- {}.", b.join(", "));
+            if timeless { self.timeless.push(rule) } else { out.rules.push(rule) }
+        }
+        a
+    }
+
     fn aux_atom(&mut self, f: &Formula, timeless: bool, part: Part) -> String {
         let id = self.aux_id();
         let mut args: Vec<String> = free_vars(f).into_iter().collect();
@@ -1198,6 +1214,7 @@ fn is_static_formula(f: &Formula) -> bool {
         Formula::Pred { args, oracle, .. } => !oracle && args.iter().all(is_static_term),
         Formula::Not(x) => is_static_formula(x),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().all(is_static_formula),
+        Formula::Iff(x, y) => is_static_formula(x) && is_static_formula(y),
         Formula::Atom(..) | Formula::VarAtom { .. } | Formula::Quant { .. } | Formula::At(..) => false,
     }
 }
@@ -1273,6 +1290,7 @@ fn max_fixed_stamps(f: &Formula, desc: &Description) -> (Option<i64>, Option<i64
             Formula::Not(x) => go(x, at, desc, fl, ac),
             Formula::Quant { body, .. } => go(body, at, desc, fl, ac),
             Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| go(x, at, desc, fl, ac)),
+            Formula::Iff(x, y) => [x, y].into_iter().for_each(|x| go(x, at, desc, fl, ac)),
             _ => {}
         }
     }
@@ -1287,6 +1305,10 @@ fn walk(f: &Formula, g: &mut impl FnMut(&Formula)) {
         Formula::Not(x) | Formula::At(_, x) => walk(x, g),
         Formula::Quant { body, .. } => walk(body, g),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| walk(x, g)),
+        Formula::Iff(x, y) => {
+            walk(x, g);
+            walk(y, g);
+        }
         _ => {}
     }
 }
@@ -1335,6 +1357,7 @@ fn free_vars(f: &Formula) -> BTreeSet<String> {
         }
         Formula::Not(x) => out.extend(free_vars(x)),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| out.extend(free_vars(x))),
+        Formula::Iff(x, y) => out.extend(free_vars(x).into_iter().chain(free_vars(y))),
         Formula::Quant { vars, body, .. } => {
             out.extend(free_vars(body));
             for (v, _) in vars {
@@ -1393,6 +1416,7 @@ fn var_domains(f: &Formula, out: &mut HashMap<String, Domain>, desc: &Descriptio
         }
         Formula::Not(x) | Formula::At(_, x) => var_domains(x, out, desc),
         Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| var_domains(x, out, desc)),
+        Formula::Iff(x, y) => [x, y].into_iter().for_each(|x| var_domains(x, out, desc)),
         _ => {}
     }
 }
@@ -1454,6 +1478,7 @@ fn rename_formula(f: &Formula, map: &HashMap<String, String>) -> Formula {
         Formula::At(t, x) => Formula::At(rename_term(t, map), Box::new(r(x))),
         Formula::And(xs) => Formula::And(xs.iter().map(r).collect()),
         Formula::Or(xs) => Formula::Or(xs.iter().map(r).collect()),
+        Formula::Iff(x, y) => Formula::Iff(Box::new(r(x)), Box::new(r(y))),
         Formula::Quant { forall, vars, body } => {
             let mut inner = map.clone();
             for (v, _) in vars {
