@@ -8,6 +8,19 @@ use std::collections::HashMap;
 use std::io::Write;
 use std::path::Path;
 
+/// The fields a run's result depends on besides its identity: a stored row stands for a run,
+/// and shards merge, only where they are the same (`same`).
+pub const SETTINGS: [&str; 3] = ["maxstep", "timeout_s", "scene_hash"];
+
+/// The same setting: numbers within rounding (a timeout read back from JSON), anything else
+/// exactly. Resuming and merging decide by this one test.
+pub fn same(a: &Value, b: &Value) -> bool {
+    match (a.as_f64(), b.as_f64()) {
+        (Some(x), Some(y)) => (x - y).abs() <= 1e-9 * x.abs().max(1.0),
+        _ => a == b,
+    }
+}
+
 /// A row's identity: scene, mode, target, run.
 pub fn key(row: &Value) -> Option<(String, String, usize, usize)> {
     Some((row["scene"].as_str()?.to_string(), row["mode"].as_str()?.to_string(), row["target"].as_u64()? as usize, row["run"].as_u64()? as usize))
@@ -70,10 +83,10 @@ pub fn merge(files: &[&Path]) -> Result<Vec<Value>, String> {
     let mut first: std::collections::HashMap<(String, String), (Value, String)> = std::collections::HashMap::new();
     for f in files {
         for r in read(f)? {
-            for field in ["maxstep", "timeout_s", "scene_hash"] {
+            for field in SETTINGS {
                 let scope = if field == "scene_hash" { r["scene"].as_str().unwrap_or("").to_string() } else { String::new() };
                 let (v, from) = first.entry((field.to_string(), scope)).or_insert_with(|| (r[field].clone(), f.display().to_string()));
-                if *v != r[field] {
+                if !same(v, &r[field]) {
                     let what = if field == "scene_hash" { format!("scene {}'s content hash", r["scene"].as_str().unwrap_or("?")) } else { field.to_string() };
                     return Err(format!("{} and {} were run with different settings ({what}: {v} and {}); merge shards of one grid only", from, f.display(), r[field]));
                 }
@@ -103,6 +116,10 @@ mod tests {
         assert_eq!(merge(&[&a, &b]).unwrap().len(), 2);
         let e = merge(&[&a, &c]).unwrap_err();
         assert!(e.contains("different settings (maxstep: \"0..8\" and \"1\")"), "{e}");
+        // A timeout written as 60 is the 60.0 of the other shard, as resuming takes it.
+        let d = dir.join("d.jsonl");
+        std::fs::write(&d, "{\"scene\":\"s\",\"mode\":\"none\",\"target\":1,\"run\":2,\"status\":\"feasible\",\"maxstep\":\"0..8\",\"timeout_s\":60,\"scene_hash\":\"h\"}\n").unwrap();
+        assert_eq!(merge(&[&a, &d]).unwrap().len(), 2);
         std::fs::remove_dir_all(&dir).ok();
     }
 

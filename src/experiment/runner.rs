@@ -23,11 +23,11 @@ pub struct RunnerOptions {
     pub provenance: Value,
 }
 
-/// What a run's result depends on besides its identity (scene name, mode, K, run), as the
-/// row's fields: a stored row stands for a run only if they match, so resuming with another
+/// This experiment's values of the `rows::SETTINGS`, as row fields: resuming with another
 /// `--maxstep` or `--timeout`, or after the scene file was edited, never reports stale figures.
 fn settings(scene_hash: &str, opts: &RunnerOptions) -> [(&'static str, Value); 3] {
-    [("maxstep", json!(opts.maxstep)), ("timeout_s", json!(opts.timeout_s)), ("scene_hash", json!(scene_hash))]
+    let [maxstep, timeout, hash] = rows::SETTINGS;
+    [(maxstep, json!(opts.maxstep)), (timeout, json!(opts.timeout_s)), (hash, json!(scene_hash))]
 }
 
 /// How a stored row's settings differ from this experiment's, in the user's words.
@@ -38,12 +38,8 @@ fn differences(row: &Value, spec: &RunSpec, now: &[(&'static str, Value)]) -> Ve
         _ if v.is_null() => "not recorded".to_string(),
         _ => v.to_string(),
     };
-    let same = |a: &Value, b: &Value| match (a.as_f64(), b.as_f64()) {
-        (Some(x), Some(y)) => (x - y).abs() <= 1e-9 * x.abs().max(1.0),
-        _ => a == b,
-    };
     now.iter()
-        .filter(|(field, v)| !same(&row[*field], v))
+        .filter(|(field, v)| !rows::same(&row[*field], v))
         .map(|(field, v)| {
             let what = match *field {
                 "maxstep" => "--maxstep".to_string(),
