@@ -10,6 +10,7 @@ pub mod compare;
 pub mod cplus;
 pub mod diag;
 pub mod experiment;
+pub mod lua;
 pub mod oracle;
 pub mod perception;
 pub mod planning;

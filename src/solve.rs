@@ -210,6 +210,8 @@ pub enum SolveError {
     Program(String),
     /// An oracle failed to answer a question.
     Oracle(String),
+    /// A Lua block's function failed (the message names the call and the block's line).
+    Lua(String),
 }
 
 impl std::fmt::Display for SolveError {
@@ -219,6 +221,7 @@ impl std::fmt::Display for SolveError {
             SolveError::Options(m) => write!(f, "bad solver options: {m}"),
             SolveError::Program(m) => write!(f, "clingo could not read the program: {m}"),
             SolveError::Oracle(m) => write!(f, "oracle: {m}"),
+            SolveError::Lua(m) => write!(f, "Lua: {m}"),
         }
     }
 }
@@ -333,7 +336,26 @@ impl OracleCalls {
 /// more than the lookup.
 struct Handler {
     oracle: Option<Rc<RefCell<OracleCalls>>>,
+    lua: Option<crate::lua::Functions>,
+    /// Why a Lua call failed; the call then fails the grounding, and this is what is reported.
+    lua_error: Rc<RefCell<Option<String>>>,
     seen: HashMap<String, HashMap<Vec<Symbol>, Vec<Symbol>>>,
+}
+
+impl Handler {
+    /// The handler of a program's calls, and where a failed Lua call leaves its message.
+    fn new(oracle: Option<Rc<RefCell<OracleCalls>>>, program: &Program) -> Result<(Handler, Rc<RefCell<Option<String>>>), SolveError> {
+        let lua = if program.lua.is_empty() { None } else { Some(crate::lua::Functions::load(&program.lua).map_err(|e| SolveError::Lua(e.message))?) };
+        let lua_error = Rc::new(RefCell::new(None));
+        Ok((Handler { oracle, lua, lua_error: lua_error.clone(), seen: HashMap::new() }, lua_error))
+    }
+
+    fn lua_call(&self, lua: &crate::lua::Functions, name: &str, arguments: &[Symbol]) -> Result<Vec<Symbol>, String> {
+        let args: Vec<Value> = arguments.iter().map(|s| to_value(*s).ok_or_else(|| format!("`{s}` is not an object or integer"))).collect::<Result<_, _>>()?;
+        let call = || format!("{name}({})", args.iter().map(|a| a.to_string()).collect::<Vec<_>>().join(","));
+        let values = lua.call(name, &args).map_err(|e| format!("{}: {e}", call()))?;
+        values.iter().map(|v| from_value(v).ok_or_else(|| format!("{}: returned {v}, beyond clingo's integers", call()))).collect()
+    }
 }
 
 impl FunctionHandler for Handler {
@@ -343,6 +365,22 @@ impl FunctionHandler for Handler {
         name: &str,
         arguments: &[Symbol],
     ) -> Result<Vec<Symbol>, ExternalError> {
+        if let Some(lua) = self.lua.as_ref().filter(|l| l.names().contains(name)) {
+            if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
+                return Ok(answer.clone());
+            }
+            // No value, and the message kept for the report after this grounding: clingo would
+            // drop an Err's message (B6), and the crate prints its own.
+            let answer = match self.lua_call(lua, name, arguments) {
+                Ok(a) => a,
+                Err(e) => {
+                    self.lua_error.borrow_mut().get_or_insert(e);
+                    return Ok(vec![]);
+                }
+            };
+            self.seen.entry(name.to_string()).or_default().insert(arguments.to_vec(), answer.clone());
+            return Ok(answer);
+        }
         // Errors are kept in the oracle state: clingo drops the message of an Err (B6).
         let Some(o) = &self.oracle else { return Ok(vec![]) };
         if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
@@ -357,6 +395,15 @@ impl FunctionHandler for Handler {
         };
         self.seen.entry(name.to_string()).or_default().insert(arguments.to_vec(), answer.clone());
         Ok(answer)
+    }
+}
+
+/// A value as clingo's symbol; `None` for an integer clingo cannot hold.
+fn from_value(v: &Value) -> Option<Symbol> {
+    match v {
+        Value::Int(n) => Some(Symbol::create_number(i32::try_from(*n).ok()?)),
+        Value::Id(name) => Symbol::create_id(name, true).ok(),
+        Value::App(name, args) => Symbol::create_function(name, &args.iter().map(from_value).collect::<Option<Vec<_>>>()?, true).ok(),
     }
 }
 
@@ -572,12 +619,13 @@ fn search_program(
         return Err(SolveError::Options(format!("`{a}`: consequences are not histories; causeway enumerates models (--enum-mode=auto, bt, record or domRec)")));
     }
     args.extend(opts.solver_args.iter().cloned());
-    let functions = Handler { oracle: oracle.clone(), seen: HashMap::new() };
+    let (functions, lua_error) = Handler::new(oracle.clone(), program)?;
+    let calls = Calls { oracle, lua_error };
     let decoder = Decoder::new(desc);
     match watcher {
         None => {
             let ctl = clingo::control(args).map_err(options_error)?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
-            horizons(ctl, program, opts, oracle, hook, &decoder, start, None)
+            horizons(ctl, program, opts, calls, hook, &decoder, start, None)
         }
         Some(watcher) => {
             let watching = Arc::new(Watching::default());
@@ -585,7 +633,7 @@ fn search_program(
             // A control with a propagator is never freed by the crate (B1, about 385 KB): one
             // per query, and the experiment runs each query in its own process.
             let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions }).map_err(options_error)?;
-            horizons(ctl, program, opts, oracle, hook, &decoder, start, Some(watching))
+            horizons(ctl, program, opts, calls, hook, &decoder, start, Some(watching))
         }
     }
 }
@@ -596,7 +644,7 @@ fn horizons<C: ControlCtx>(
     mut ctl: GenericControl<C>,
     program: &Program,
     opts: &SolveOptions,
-    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    calls: Calls,
     hook: &mut dyn Search,
     decoder: &Decoder,
     start: Instant,
@@ -639,7 +687,7 @@ fn horizons<C: ControlCtx>(
         ctl.ground(&parts)?;
         let ground_s = g0.elapsed().as_secs_f64();
         run.stats.ground_s += ground_s;
-        oracle_error(&oracle)?;
+        calls.failure()?;
         let timed_out = deadline.is_some_and(|d| Instant::now() >= d) || stop_requested(opts);
         if !timed_out && let Some(l) = query_literal(&ctl, t)? {
             ctl.assign_external(l, TruthValue::True)?;
@@ -656,7 +704,7 @@ fn horizons<C: ControlCtx>(
         if t >= imin && !timed_out {
             run.tried.push(t);
             let before = (run.stats.ground_s, run.stats.solve_s, run.stats.choices, run.stats.conflicts);
-            let (c, end) = solve_length(ctl, decoder, t, deadline, opts, hook, &mut run, program, &oracle)?;
+            let (c, end) = solve_length(ctl, decoder, t, deadline, opts, hook, &mut run, program, &calls)?;
             ctl = c;
             read_stats(&ctl, &mut run.stats);
             let s = &run.stats;
@@ -670,13 +718,13 @@ fn horizons<C: ControlCtx>(
             match end {
                 LengthEnd::Interrupted if run.accepted() > 0 => {
                     run.timed_out = true;
-                    return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle));
+                    return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &calls.oracle));
                 }
                 LengthEnd::Interrupted | LengthEnd::Stopped => {
                     run.timed_out = matches!(end, LengthEnd::Interrupted);
-                    return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle));
+                    return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &calls.oracle));
                 }
-                LengthEnd::Enough => return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &oracle)),
+                LengthEnd::Enough => return Ok(run.finish(&ctl, Outcome::Satisfiable, Some(t), false, start, &calls.oracle)),
                 LengthEnd::Exhausted { sat } => {
                     if sat {
                         last_sat = Some(t);
@@ -687,17 +735,17 @@ fn horizons<C: ControlCtx>(
                     let done = (opts.models == 0 || !hook.longer(run.accepted())) && run.accepted() > 0;
                     let at_end = imax.is_some_and(|m| t >= m);
                     if done || (at_end && run.accepted() > 0) {
-                        return Ok(run.finish(&ctl, Outcome::Satisfiable, last_sat, true, start, &oracle));
+                        return Ok(run.finish(&ctl, Outcome::Satisfiable, last_sat, true, start, &calls.oracle));
                     }
                 }
             }
         }
         if timed_out {
             run.timed_out = true;
-            return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &oracle));
+            return Ok(run.finish(&ctl, Outcome::Unknown, last_sat, false, start, &calls.oracle));
         }
         if imax.is_some_and(|m| t >= m) {
-            return Ok(run.finish(&ctl, Outcome::Unsatisfiable, None, true, start, &oracle));
+            return Ok(run.finish(&ctl, Outcome::Unsatisfiable, None, true, start, &calls.oracle));
         }
         t += 1;
     }
@@ -707,10 +755,22 @@ fn stop_requested(opts: &SolveOptions) -> bool {
     opts.progress.as_ref().is_some_and(|p| p.stop_requested())
 }
 
-fn oracle_error(oracle: &Option<Rc<RefCell<OracleCalls>>>) -> Result<(), SolveError> {
-    match oracle.as_ref().and_then(|o| o.borrow().error.clone()) {
-        Some(e) => Err(SolveError::Oracle(e)),
-        None => Ok(()),
+/// What answers the program's `@name(…)` calls, as the horizon loop sees it: the oracle's
+/// counts for the statistics, and the failures to report after each grounding.
+struct Calls {
+    oracle: Option<Rc<RefCell<OracleCalls>>>,
+    lua_error: Rc<RefCell<Option<String>>>,
+}
+
+impl Calls {
+    fn failure(&self) -> Result<(), SolveError> {
+        if let Some(e) = self.lua_error.borrow_mut().take() {
+            return Err(SolveError::Lua(e));
+        }
+        match self.oracle.as_ref().and_then(|o| o.borrow().error.clone()) {
+            Some(e) => Err(SolveError::Oracle(e)),
+            None => Ok(()),
+        }
     }
 }
 
@@ -779,7 +839,7 @@ fn solve_length<C: ControlCtx>(
     hook: &mut dyn Search,
     run: &mut Run,
     program: &Program,
-    oracle: &Option<Rc<RefCell<OracleCalls>>>,
+    calls: &Calls,
 ) -> Result<(GenericControl<C>, LengthEnd), SolveError> {
     let mut sat = false;
     loop {
@@ -804,7 +864,7 @@ fn solve_length<C: ControlCtx>(
                 let g0 = Instant::now();
                 ctl.ground(&parts)?;
                 run.stats.ground_s += g0.elapsed().as_secs_f64();
-                oracle_error(oracle)?;
+                calls.failure()?;
             }
             EnumEnd::Enough => return Ok((ctl, LengthEnd::Enough)),
             EnumEnd::Interrupted => return Ok((ctl, LengthEnd::Interrupted)),
@@ -1246,15 +1306,18 @@ impl Decoder {
 pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
     let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let obs = Rc::new(RefCell::new(Observed::default()));
-    let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions: Handler { oracle: None, seen: HashMap::new() } };
+    let (functions, lua_error) = Handler::new(None, program)?;
+    let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
     let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
     add_parts(&mut ctl, program)?;
+    let calls = Calls { oracle: None, lua_error };
     ctl.ground(&[Part::new("base", vec![])?])?;
     for t in 1..=horizon {
         ctl.ground(&[Part::new("step", vec![Symbol::create_number(t as i32)])?])?;
     }
     ctl.ground(&[Part::new("check", vec![Symbol::create_number(horizon as i32)])?])?;
+    calls.failure()?;
     let o = obs.borrow();
     // Auxiliary atoms get a name of their own that no C+ or interface atom can have.
     let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("__aux({a})"));

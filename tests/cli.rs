@@ -375,3 +375,20 @@ fn the_text_listing_streams_its_models_and_counts_what_it_printed() {
     assert_eq!(code, 0);
     assert!(out.contains("Solution 2:") && out.trim_end().ends_with("SATISFIABLE  Models: 2+  Maxstep: 5"), "{out}");
 }
+
+#[test]
+fn a_failing_lua_function_ends_the_run_with_its_message() {
+    let (code, out, err) = causeway(&["solve", "tests/data/lua_runtime_error.cp", "--format", "json"]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("Lua: half(1): tests/data/lua_runtime_error.cp:5: odd: 1"), "{err}");
+    assert!(!err.contains("callback"), "the crate's own message leaked: {err}");
+}
+
+#[test]
+fn translation_carries_the_lua_blocks_for_clingo() {
+    let (code, out, err) = causeway(&["translate", "tests/cplus/lua.cp"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("% Lua block from tests/cplus/lua.cp:18\n#script (lua)\n"), "{out}");
+    assert!(out.contains("C = @around(C1)"), "{out}");
+}

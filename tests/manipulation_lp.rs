@@ -24,7 +24,7 @@ fn lp_program(problem: &Problem) -> Program {
         let body = &body[body.find('\n').unwrap() + 1..];
         body[..body.find("#program").unwrap_or(body.len())].to_string()
     };
-    Program { base: format!("{}\n{facts}", part("base")), step: part("step"), check: part("check"), param: "t".into(), origins: Vec::new() }
+    Program { base: format!("{}\n{facts}", part("base")), step: part("step"), check: part("check"), param: "t".into(), origins: Vec::new(), lua: Vec::new() }
 }
 
 fn plans(answer: &causeway::solve::Answer) -> BTreeSet<Vec<Vec<String>>> {

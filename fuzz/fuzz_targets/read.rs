@@ -19,6 +19,10 @@ fn scratch() -> &'static PathBuf {
 }
 
 fuzz_target!(|data: &[u8]| {
+    // Lua blocks run the user's code while checking: random Lua may loop forever or touch files.
+    if data.windows(9).any(|w| w == b"begin_lua") {
+        return;
+    }
     let path = scratch();
     std::fs::write(path, data).unwrap();
     let (_desc, _sources, _diags) = read_description(std::slice::from_ref(path), &CheckOptions::default(), false);

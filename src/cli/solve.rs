@@ -289,7 +289,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
 pub fn exit_code(e: &SolveError) -> u8 {
     match e {
         SolveError::Options(_) => super::EXIT_USAGE,
-        SolveError::Program(_) => EXIT_INPUT,
+        SolveError::Program(_) | SolveError::Lua(_) => EXIT_INPUT,
         SolveError::Clingo(_) | SolveError::Oracle(_) => EXIT_INTERNAL,
     }
 }

@@ -10,8 +10,9 @@ use super::eval::ground_int;
 use super::load::Loaded;
 use super::syntax::{self, BinOp, Expr, ExprKind, KindRef, LawForm, ObjectItem, SortRef, Statement};
 use crate::diag::{Diagnostic, Diagnostics, Span};
+use crate::lua;
 use crate::oracle::Value;
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 /// What the checker needs to know beyond the files.
 #[derive(Default, Clone)]
@@ -40,6 +41,8 @@ struct Checker<'a> {
     all_variables: HashMap<String, Domain>,
     asp_predicates: HashSet<(String, usize)>,
     oracle_predicates: HashSet<(String, usize)>,
+    /// What the Lua blocks define, for `@name(…)`; `None` when Lua refused them (reported).
+    lua_functions: Option<BTreeSet<String>>,
     /// Sorts of constants (`A :: exogenousAction`), with a constant of that kind.
     kind_sorts: HashMap<SortId, ConstId>,
     fresh: usize,
@@ -69,6 +72,7 @@ impl<'a> Checker<'a> {
             all_variables: HashMap::new(),
             asp_predicates: HashSet::new(),
             oracle_predicates: opts.oracle_predicates.iter().cloned().collect(),
+            lua_functions: Some(BTreeSet::new()),
             kind_sorts: HashMap::new(),
             fresh: 0,
         };
@@ -135,6 +139,7 @@ impl<'a> Checker<'a> {
         let mut edges = Vec::new();
         let mut objects = Vec::new();
         let mut constants = Vec::new();
+        let mut lua = Vec::new();
         for s in statements {
             match &s.node {
                 Statement::Sorts { names, edges: e } => {
@@ -161,10 +166,12 @@ impl<'a> Checker<'a> {
                         }
                     }
                 }
+                Statement::Asp { language, text, text_span } if language == "lua" => lua.push((text.as_str(), *text_span)),
                 Statement::Asp { text, .. } => self.asp_predicates.extend(defined_predicates(text)),
                 _ => {}
             }
         }
+        self.lua_blocks(&lua);
         self.sort_members(&edges, &objects);
         for (sigs, kind) in &constants {
             for sig in sigs {
@@ -532,7 +539,29 @@ impl<'a> Checker<'a> {
         Some(ShowPattern { show, constant: Some(id), args, value })
     }
 
+    /// Run the Lua blocks once, to learn their functions and report their errors where they are.
+    fn lua_blocks(&mut self, blocks: &[(&str, Span)]) {
+        let chunks: Vec<lua::Chunk> = blocks.iter().map(|(text, _)| lua::Chunk { text: text.to_string(), file: "lua".into(), line: 1 }).collect();
+        match lua::Functions::load(&chunks) {
+            Ok(f) => self.lua_functions = Some(f.names().clone()),
+            Err(e) => {
+                self.lua_functions = None;
+                let (text, span) = blocks[e.chunk];
+                let lo = e.line.map_or(0, |l| text.split_inclusive('\n').take(l - 1).map(str::len).sum::<usize>());
+                let line_end = text[lo..].find('\n').map_or(text.len(), |n| lo + n);
+                let at = Span::new(span.file, span.lo as usize + lo, span.lo as usize + line_end);
+                // Lua's own `lua:LINE:` prefix; the diagnostic shows the place.
+                let message = e.line.and_then(|l| e.message.strip_prefix(&format!("lua:{l}: "))).unwrap_or(&e.message);
+                self.diags.error(at, format!("Lua: {message}"));
+            }
+        }
+    }
+
     fn asp(&mut self, language: &str, text: &str, span: Span) {
+        if language == "lua" {
+            self.desc.lua.push(AspBlock { text: text.to_string(), span });
+            return;
+        }
         if language != "asp" {
             self.diags.warning(span, format!("`begin_{language}` blocks are not supported; dropped"));
             return;
@@ -976,6 +1005,13 @@ impl<'a> Checker<'a> {
                 self.diags.error(span, "expected a formula");
                 None
             }
+            ExprKind::Call(name, _) => {
+                self.diags.push(
+                    Diagnostic::error(span, format!("`@{name}(…)` is a term, not a formula"))
+                        .with_help(format!("compare its value, e.g. `@{name}(…) = 1` for a function that returns a Boolean")),
+                );
+                None
+            }
         }
     }
 
@@ -1160,6 +1196,25 @@ impl<'a> Checker<'a> {
                 self.diags.error(span, format!("`#{k}` outside a macro body"));
                 return None;
             }
+            ExprKind::Call(name, args) => {
+                if !sc.allow_predicates {
+                    self.diags.error(span, format!("`@{name}(…)` is computed while grounding, by Lua: it may appear in `where` conditions only"));
+                    return None;
+                }
+                // Blocks Lua refused are reported already; what they define is unknown.
+                let defined = self.lua_functions.as_ref()?;
+                if !defined.contains(name) {
+                    let d = Diagnostic::error(span, format!("no Lua function `{name}`"));
+                    self.diags.push(if defined.is_empty() {
+                        d.with_help("define it in a `:- begin_lua. … :- end_lua.` block")
+                    } else {
+                        d.with_help(format!("the Lua blocks define {}", defined.iter().map(|f| format!("`{f}`")).collect::<Vec<_>>().join(", ")))
+                    });
+                    return None;
+                }
+                let args = args.iter().map(|a| self.term(a, None, sc)).collect::<Option<Vec<_>>>()?;
+                Term::Call(name.clone(), args)
+            }
             _ => {
                 self.diags.error(span, "expected a term (an object, variable, constant or arithmetic), found a formula");
                 return None;
@@ -1288,6 +1343,7 @@ fn walk_term_atoms(t: &Term, g: &mut impl FnMut(ConstId), into_stamps: bool) {
             walk_term_atoms(b, g, into_stamps);
         }
         Term::Neg(a) | Term::Abs(a) => walk_term_atoms(a, g, into_stamps),
+        Term::Call(_, args) => args.iter().for_each(|a| walk_term_atoms(a, g, into_stamps)),
         Term::At(a, b) if into_stamps => {
             walk_term_atoms(a, g, into_stamps);
             walk_term_atoms(b, g, into_stamps);

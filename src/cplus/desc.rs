@@ -88,6 +88,8 @@ pub enum Term {
     Maxstep,
     /// `(k: c)`: the value of a constant at time k, in queries.
     At(Box<Term>, Box<Term>),
+    /// `@f(args)`: a function of the Lua blocks, which the grounder calls.
+    Call(String, Vec<Term>),
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -229,6 +231,8 @@ pub struct Description {
     pub laws: Vec<CheckedLaw>,
     pub queries: Vec<Query>,
     pub asp: Vec<AspBlock>,
+    /// Lua blocks, in file order.
+    pub lua: Vec<AspBlock>,
     pub noconcurrency: Option<bool>,
     pub shows: Vec<ShowPattern>,
     pub max_additive: Option<i64>,

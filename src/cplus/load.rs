@@ -175,6 +175,7 @@ impl Loader<'_> {
             ExprKind::Neg(a) => return Expr::new(ExprKind::Neg(Box::new(self.expand(*a, depth))), span),
             ExprKind::Group(a) => return Expr::new(ExprKind::Group(Box::new(self.expand(*a, depth))), span),
             ExprKind::Quant(b, a) => return Expr::new(ExprKind::Quant(b, Box::new(self.expand(*a, depth))), span),
+            ExprKind::Call(n, args) => return Expr::new(ExprKind::Call(n, args.into_iter().map(|a| self.expand(a, depth)).collect()), span),
             ExprKind::Bin(op, a, b) => {
                 let a = self.expand(*a, depth);
                 let b = self.expand(*b, depth);
@@ -237,6 +238,7 @@ fn substitute(body: &Expr, args: &[Expr]) -> Expr {
             return Expr::new(ExprKind::Group(Box::new(args[*k - 1].clone())), args[*k - 1].span);
         }
         ExprKind::App(n, a) => ExprKind::App(n.clone(), a.iter().map(|x| substitute(x, args)).collect()),
+        ExprKind::Call(n, a) => ExprKind::Call(n.clone(), a.iter().map(|x| substitute(x, args)).collect()),
         ExprKind::Neg(a) => ExprKind::Neg(Box::new(substitute(a, args))),
         ExprKind::Group(a) => ExprKind::Group(Box::new(substitute(a, args))),
         ExprKind::Quant(b, a) => ExprKind::Quant(b.clone(), Box::new(substitute(a, args))),

@@ -537,6 +537,11 @@ impl Builder {
             Rule::ident => ExprKind::Ident(p.as_str().to_string()),
             Rule::param => ExprKind::Param(p.as_str()[1..].parse().unwrap_or(0)),
             Rule::group => ExprKind::Group(Box::new(self.formula(p.into_inner().next().unwrap())?)),
+            Rule::call => {
+                let mut it = p.into_inner();
+                let name = it.next().unwrap().as_str().to_string();
+                ExprKind::Call(name, it.map(|a| self.formula(a)).collect::<Result<_>>()?)
+            }
             Rule::application => {
                 let mut it = p.into_inner();
                 let name = it.next().unwrap().as_str().to_string();

@@ -22,6 +22,8 @@ pub enum ExprKind {
     /// `#k` inside a macro body.
     Param(usize),
     App(String, Vec<Expr>),
+    /// `@f(args)`: a function of the description's Lua blocks.
+    Call(String, Vec<Expr>),
     /// Prefix `-`: negation in a formula, minus in a term.
     Neg(Box<Expr>),
     Bin(BinOp, Box<Expr>, Box<Expr>),
@@ -126,7 +128,7 @@ impl Expr {
     pub fn walk<'a>(&'a self, f: &mut impl FnMut(&'a Expr)) {
         f(self);
         match &self.kind {
-            ExprKind::App(_, args) => args.iter().for_each(|a| a.walk(f)),
+            ExprKind::App(_, args) | ExprKind::Call(_, args) => args.iter().for_each(|a| a.walk(f)),
             ExprKind::Neg(e) | ExprKind::Group(e) | ExprKind::Quant(_, e) => e.walk(f),
             ExprKind::Bin(_, a, b) => {
                 a.walk(f);

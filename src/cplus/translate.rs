@@ -29,6 +29,8 @@ pub struct Program {
     /// Text of `base` written by the user (ASP blocks, a hand-written encoding), so that
     /// clingo's errors in it can be located in the user's file.
     pub origins: Vec<Origin>,
+    /// The Lua blocks, which answer the `@name(…)` calls of `base`, `step` and `check`.
+    pub lua: Vec<crate::lua::Chunk>,
 }
 
 /// Lines `line .. line + lines` (1-based) of `base` are the file's from `file_line`, the first
@@ -46,7 +48,9 @@ impl Program {
     /// The whole program as one clingo text with `#program` directives.
     pub fn text(&self) -> String {
         let p = &self.param;
-        format!("#program base.\n{}\n#program step({p}).\n{}\n#program check({p}).\n{}", self.base, self.step, self.check)
+        // As a clingo built with Lua would read them (causeway's own `clingo` has no Lua).
+        let scripts: String = self.lua.iter().map(|c| format!("% Lua block from {}:{}\n#script (lua)\n{}\n#end.\n", c.file, c.line, c.text)).collect();
+        format!("{scripts}#program base.\n{}\n#program step({p}).\n{}\n#program check({p}).\n{}", self.base, self.step, self.check)
     }
 }
 
@@ -209,7 +213,8 @@ impl Translator<'_> {
         step.insert_str(0, "sort(step,§). sort(astep,§-1).\n");
         let param = self.horizon_name();
         let (step, check) = (step.replace('§', &param), check.replace('§', &param));
-        Program { base, step, check, param, origins }
+        let lua = self.desc.lua.iter().map(|b| crate::lua::Chunk { text: b.text.clone(), file: self.sources.file(b.span.file).name.clone(), line: self.sources.line_col(b.span).0 }).collect();
+        Program { base, step, check, param, origins, lua }
     }
 
     /// A parameter name that no identifier of the description uses.
@@ -1040,6 +1045,10 @@ impl Translator<'_> {
                 derefs.push(Deref { var: var.clone(), c: (**c).clone(), time: None });
                 var
             }
+            Term::Call(name, args) => {
+                let a: Vec<String> = args.iter().map(|x| self.term_at(x, derefs, times)).collect();
+                format!("@{name}({})", a.join(","))
+            }
             Term::At(time, inner) => {
                 let start = derefs.len();
                 let text = self.term_at(inner, derefs, times);
@@ -1196,7 +1205,7 @@ fn cmp_text(c: Cmp) -> &'static str {
 fn is_static_term(t: &Term) -> bool {
     match t {
         Term::Var(_) | Term::Int(_) => true,
-        Term::Obj(_, args) => args.iter().all(is_static_term),
+        Term::Obj(_, args) | Term::Call(_, args) => args.iter().all(is_static_term),
         Term::Arith(_, a, b) => is_static_term(a) && is_static_term(b),
         Term::Neg(a) | Term::Abs(a) => is_static_term(a),
         Term::Const(_) | Term::Maxstep | Term::At(..) => false,
@@ -1250,7 +1259,7 @@ fn mentions_maxstep(f: &Formula) -> bool {
     fn term(t: &Term) -> bool {
         match t {
             Term::Maxstep => true,
-            Term::Obj(_, a) => a.iter().any(term),
+            Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(term),
             Term::Const(c) => c.args.iter().any(term),
             Term::Arith(_, a, b) | Term::At(a, b) => term(a) || term(b),
             Term::Neg(a) | Term::Abs(a) => term(a),
@@ -1318,7 +1327,7 @@ fn term_vars(t: &Term, out: &mut BTreeSet<String>) {
         Term::Var(v) => {
             out.insert(v.clone());
         }
-        Term::Obj(_, args) => args.iter().for_each(|a| term_vars(a, out)),
+        Term::Obj(_, args) | Term::Call(_, args) => args.iter().for_each(|a| term_vars(a, out)),
         Term::Arith(_, a, b) => {
             term_vars(a, out);
             term_vars(b, out);
@@ -1380,7 +1389,7 @@ fn var_domains(f: &Formula, out: &mut HashMap<String, Domain>, desc: &Descriptio
                 }
             }
             Term::Const(c) => cterm(c, out, desc),
-            Term::Obj(_, args) => args.iter().for_each(|a| term(a, None, out, desc)),
+            Term::Obj(_, args) | Term::Call(_, args) => args.iter().for_each(|a| term(a, None, out, desc)),
             Term::Arith(_, a, b) => {
                 term(a, None, out, desc);
                 term(b, None, out, desc);
@@ -1431,6 +1440,7 @@ fn replace_seq(t: &Term, derefs: &[Deref], next: &mut usize) -> Term {
             v
         }
         Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| replace_seq(a, derefs, next)).collect()),
+        Term::Call(n, args) => Term::Call(n.clone(), args.iter().map(|a| replace_seq(a, derefs, next)).collect()),
         Term::Arith(op, a, b) => {
             let a = replace_seq(a, derefs, next);
             Term::Arith(*op, Box::new(a), Box::new(replace_seq(b, derefs, next)))
@@ -1447,6 +1457,7 @@ fn rename_term(t: &Term, map: &HashMap<String, String>) -> Term {
     match t {
         Term::Var(v) => Term::Var(map.get(v).cloned().unwrap_or_else(|| v.clone())),
         Term::Obj(n, args) => Term::Obj(n.clone(), args.iter().map(|a| rename_term(a, map)).collect()),
+        Term::Call(n, args) => Term::Call(n.clone(), args.iter().map(|a| rename_term(a, map)).collect()),
         Term::Arith(op, a, b) => Term::Arith(*op, Box::new(rename_term(a, map)), Box::new(rename_term(b, map))),
         Term::Neg(a) => Term::Neg(Box::new(rename_term(a, map))),
         Term::Abs(a) => Term::Abs(Box::new(rename_term(a, map))),

@@ -1,0 +1,153 @@
+//! Lua blocks (`:- begin_lua. … :- end_lua.`, as Cplus2ASP v3 has them): functions that the
+//! grounder calls as `@name(args)` in `where` conditions. clingo's own Lua is not built into
+//! causeway, so the blocks run in an embedded Lua 5.4 and the calls come through the same
+//! external-function callback as an oracle's.
+//!
+//! Arguments arrive as Lua integers and strings (an object's name; `f(a,1)` for a constructed
+//! object). A function may return an integer, a Boolean (1 or 0, so `@f(X) = 1` tests it), an
+//! object name, `nil` (no value: the law has no instance for these arguments), or a sequence
+//! of these (one instance per element). Nothing here knows clingo: values are [`Value`]s.
+
+use crate::oracle::Value;
+use mlua::{Lua, Table, Value as LuaValue};
+use std::collections::BTreeSet;
+
+/// One block's text, with where it starts, so Lua's messages name the user's file and line.
+#[derive(Clone, Debug)]
+pub struct Chunk {
+    pub text: String,
+    pub file: String,
+    /// The 1-based line of the file on which `text` starts.
+    pub line: usize,
+}
+
+/// A block Lua refuses: its file line and Lua's message.
+#[derive(Debug)]
+pub struct LoadError {
+    pub chunk: usize,
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+/// The functions the blocks define, ready to call.
+pub struct Functions {
+    lua: Lua,
+    env: Table,
+    names: BTreeSet<String>,
+}
+
+impl Functions {
+    /// Run every block, in order, in one environment of their own (Lua's standard library
+    /// visible): what they define there is what `@name` may call.
+    pub fn load(chunks: &[Chunk]) -> Result<Functions, LoadError> {
+        let lua = Lua::new();
+        let failed = |chunk, e: mlua::Error, file: &str| {
+            let message = lua_message(&e);
+            let line = message.strip_prefix(&format!("{file}:")).and_then(|r| r.split(':').next()?.parse().ok());
+            LoadError { chunk, line, message }
+        };
+        let env = lua.create_table().map_err(|e| failed(0, e, ""))?;
+        let meta = lua.create_table().map_err(|e| failed(0, e, ""))?;
+        meta.set("__index", lua.globals()).map_err(|e| failed(0, e, ""))?;
+        env.set_metatable(Some(meta)).map_err(|e| failed(0, e, ""))?;
+        for (i, c) in chunks.iter().enumerate() {
+            // Blank lines before the text make Lua's line numbers the file's.
+            let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);
+            lua.load(text).set_name(format!("={}", c.file)).set_environment(env.clone()).exec().map_err(|e| failed(i, e, &c.file))?;
+        }
+        let mut names = BTreeSet::new();
+        for pair in env.pairs::<LuaValue, LuaValue>() {
+            if let Ok((LuaValue::String(k), LuaValue::Function(_))) = pair
+                && let Ok(k) = k.to_str()
+            {
+                names.insert(k.to_string());
+            }
+        }
+        Ok(Functions { lua, env, names })
+    }
+
+    pub fn names(&self) -> &BTreeSet<String> {
+        &self.names
+    }
+
+    /// Call `name` on ground arguments; the error says what went wrong in Lua's words.
+    pub fn call(&self, name: &str, args: &[Value]) -> Result<Vec<Value>, String> {
+        let f: mlua::Function = self.env.get(name).map_err(|e| lua_message(&e))?;
+        let args = args.iter().map(|a| to_lua(&self.lua, a)).collect::<mlua::Result<Vec<_>>>().map_err(|e| lua_message(&e))?;
+        let result: LuaValue = f.call(mlua::MultiValue::from_vec(args)).map_err(|e| lua_message(&e))?;
+        match result {
+            LuaValue::Table(t) => t.sequence_values::<LuaValue>().map(|v| from_lua(v.map_err(|e| lua_message(&e))?)).filter_map(Result::transpose).collect(),
+            v => Ok(from_lua(v)?.into_iter().collect()),
+        }
+    }
+}
+
+fn to_lua(lua: &Lua, v: &Value) -> mlua::Result<LuaValue> {
+    Ok(match v {
+        Value::Int(n) => LuaValue::Integer(*n),
+        other => LuaValue::String(lua.create_string(other.to_string())?),
+    })
+}
+
+/// A result as a value; `None` for `nil`.
+fn from_lua(v: LuaValue) -> Result<Option<Value>, String> {
+    Ok(Some(match v {
+        LuaValue::Nil => return Ok(None),
+        LuaValue::Integer(n) => Value::Int(n),
+        LuaValue::Number(x) if x.fract() == 0.0 && x.abs() < 9.0e15 => Value::Int(x as i64),
+        LuaValue::Boolean(b) => Value::Int(i64::from(b)),
+        LuaValue::String(s) => {
+            let s = s.to_str().map_err(|e| e.to_string())?.to_string();
+            if !is_object_name(&s) {
+                return Err(format!("returned the string {s:?}, which is not an object name"));
+            }
+            Value::Id(s)
+        }
+        other => return Err(format!("returned a {}, not an integer, a Boolean or an object name", other.type_name())),
+    }))
+}
+
+fn is_object_name(s: &str) -> bool {
+    let mut cs = s.chars();
+    cs.next().is_some_and(|c| c.is_ascii_lowercase()) && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Lua's message without mlua's wrapping and, for a runtime error, its traceback.
+fn lua_message(e: &mlua::Error) -> String {
+    match e {
+        mlua::Error::CallbackError { cause, .. } => lua_message(cause),
+        mlua::Error::SyntaxError { message, .. } => message.clone(),
+        mlua::Error::RuntimeError(m) => m.lines().next().unwrap_or(m).to_string(),
+        other => other.to_string().lines().next().unwrap_or_default().to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chunk(text: &str, line: usize) -> Chunk {
+        Chunk { text: text.into(), file: "d.cp".into(), line }
+    }
+
+    #[test]
+    fn functions_take_and_give_values() {
+        let f = Functions::load(&[chunk("function inc(x) return x + 1 end\nfunction same(a, b) return a == b end\nfunction two() return {1, 'p2'} end", 3)]).unwrap();
+        assert_eq!(f.names().iter().collect::<Vec<_>>(), ["inc", "same", "two"]);
+        assert_eq!(f.call("inc", &[Value::Int(4)]).unwrap(), [Value::Int(5)]);
+        let p = |n: &str| Value::App("p".into(), vec![Value::Id(n.into())]);
+        assert_eq!(f.call("same", &[p("a"), p("a")]).unwrap(), [Value::Int(1)]);
+        assert_eq!(f.call("same", &[p("a"), p("b")]).unwrap(), [Value::Int(0)]);
+        assert_eq!(f.call("two", &[]).unwrap(), [Value::Int(1), Value::Id("p2".into())]);
+    }
+
+    #[test]
+    fn errors_name_the_file_line() {
+        let e = Functions::load(&[chunk("\nfunction (", 10)]).err().unwrap();
+        assert_eq!(e.line, Some(11), "{}", e.message);
+        let f = Functions::load(&[chunk("function bad(x) return x.y end\nfunction s() return 'A b' end", 5)]).unwrap();
+        let e = f.call("bad", &[Value::Int(1)]).unwrap_err();
+        assert!(e.starts_with("d.cp:5:"), "{e}");
+        assert!(f.call("s", &[]).unwrap_err().contains("not an object name"));
+    }
+}
