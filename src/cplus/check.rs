@@ -651,8 +651,10 @@ impl<'a> Checker<'a> {
         if let Some(ab) = &law.unless {
             let f = self.formula(ab, sc)?;
             let not_ab = Formula::Not(Box::new(f));
-            let dynamic = prior.is_some() || action.is_some() || law.form == LawForm::Nonexecutable;
-            if dynamic && law.form != LawForm::Nonexecutable {
+            // Beside the action formula in the laws about one (their `if` part is read with
+            // it: an action head's `if`, a contribution's condition), else in `after`.
+            let with_action = action.is_some() || law.form == LawForm::Nonexecutable;
+            if prior.is_some() && !with_action {
                 prior = Some(and(prior.unwrap_or(Formula::True), not_ab));
             } else {
                 cond = and(cond, not_ab);
@@ -731,6 +733,8 @@ impl<'a> Checker<'a> {
                 }
                 let amount = self.term(law.amount.as_ref()?, None, sc)?;
                 let amount = if law.form == Decrements { Term::Neg(Box::new(amount)) } else { amount };
+                // `after H` is about the state the action starts in, as the `if` part is.
+                let cond = and(cond, prior.unwrap_or(Formula::True));
                 vec![LawBody::Increment { action: action.unwrap(), target, amount, cond }]
             }
         })
