@@ -634,6 +634,20 @@ impl Translator<'_> {
                 } else {
                     (Part::Check, Times { state: "§".into(), horizon: "§".into() })
                 };
+                // An item `k: F` fails as a whole below length k (k+1 when F mentions actions):
+                // F is compiled at k, under a guard on the horizon, without an auxiliary atom.
+                let (conjunct, times, guard) = match conjunct {
+                    Formula::At(Term::Int(k), x) if part == Part::Check && *k >= 0 => {
+                        let (mut actions, mut fluents) = (false, false);
+                        super::check::visit_own_atoms(x, &mut |c| {
+                            actions |= self.desc.constants[c].is_action();
+                            fluents |= self.desc.constants[c].is_fluent();
+                        });
+                        let min = if actions { Some(k + 1) } else { fluents.then_some(*k) };
+                        (&**x, Times { state: k.to_string(), horizon: times.horizon }, min.filter(|m| *m > 0))
+                    }
+                    _ => (conjunct, times, None),
+                };
                 let mut out = Out { rules: Vec::new(), part };
                 let mut body = if part == Part::Check { vec!["query(§)".to_string()] } else { Vec::new() };
                 self.var_doms = item.vars.iter().cloned().collect();
@@ -647,14 +661,8 @@ impl Translator<'_> {
                     let _ = writeln!(target, "{r}");
                 }
                 let _ = writeln!(target, ":- {}.", body.join(", "));
-                if part == Part::Check {
-                    let (fl, ac) = max_fixed_stamps(conjunct, self.desc);
-                    if let Some(k) = fl.filter(|k| *k > 0) {
-                        let _ = writeln!(check, ":- query(§), § < {k}.");
-                    }
-                    if let Some(k) = ac {
-                        let _ = writeln!(check, ":- query(§), § < {}.", k + 1);
-                    }
+                if let Some(k) = guard {
+                    let _ = writeln!(check, ":- query(§), § < {k}.");
                 }
             }
         }
@@ -665,9 +673,9 @@ impl Translator<'_> {
     /// Comparisons that hold when the stamp `t` (ASP text `state`) of `k: x` lies within the
     /// history: 0..horizon, or 0..horizon-1 when `x` mentions actions. A formula stamped outside
     /// is false, whatever its polarity (`T: c\=v` with T past the horizon must not hold
-    /// vacuously through a missing atom). Empty where the stamp is always within: `0` and
-    /// `maxstep` for states, rigid-only formulas, and numeric stamps, whose items the query
-    /// guards as a whole (an item stamped past the horizon fails).
+    /// vacuously through a missing atom), so its negation holds: `-(4: c=v)` at length 1.
+    /// Empty where the stamp is always within: `0` and `maxstep` for states, and rigid-only
+    /// formulas.
     fn stamp_range(&self, t: &Term, x: &Formula, state: &str, times: &Times) -> Vec<String> {
         let (mut actions, mut fluents) = (false, false);
         super::check::visit_own_atoms(x, &mut |c| {
@@ -676,7 +684,7 @@ impl Translator<'_> {
             fluents |= k.is_fluent();
         });
         let within = match t {
-            Term::Int(k) => *k >= 0,
+            Term::Int(k) => *k == 0 && !actions,
             Term::Maxstep => !actions,
             _ => false,
         };
@@ -1252,33 +1260,6 @@ fn mentions_maxstep(f: &Formula) -> bool {
         }
     });
     found
-}
-
-/// The largest constant time stamp of fluent atoms and of action atoms in a query item.
-fn max_fixed_stamps(f: &Formula, desc: &Description) -> (Option<i64>, Option<i64>) {
-    fn go(f: &Formula, at: Option<i64>, desc: &Description, fl: &mut Option<i64>, ac: &mut Option<i64>) {
-        match f {
-            Formula::At(t, x) => {
-                let k = if let Term::Int(k) = t { Some(*k) } else { None };
-                go(x, k, desc, fl, ac)
-            }
-            Formula::Atom(..) | Formula::Cmp(..) => {
-                if let Some(k) = at {
-                    super::check::visit_atoms(f, &mut |c| {
-                        let slot = if desc.constants[c].is_action() { &mut *ac } else { &mut *fl };
-                        *slot = Some(slot.map_or(k, |m: i64| m.max(k)));
-                    });
-                }
-            }
-            Formula::Not(x) => go(x, at, desc, fl, ac),
-            Formula::Quant { body, .. } => go(body, at, desc, fl, ac),
-            Formula::And(xs) | Formula::Or(xs) => xs.iter().for_each(|x| go(x, at, desc, fl, ac)),
-            _ => {}
-        }
-    }
-    let (mut fl, mut ac) = (None, None);
-    go(f, None, desc, &mut fl, &mut ac);
-    (fl, ac)
 }
 
 fn walk(f: &Formula, g: &mut impl FnMut(&Formula)) {
