@@ -933,13 +933,25 @@ impl<'a> Checker<'a> {
                         _ => groups.push((b.forall, vec![(b.var.clone(), d)])),
                     }
                 }
+                let start = sc.conditions.len();
                 sc.bound.push(frame);
                 let f = self.formula(body, sc);
                 sc.bound.pop();
                 let mut f = f?;
+                // A bound variable's sort restriction (`B :: big` as an argument of sort `obj`)
+                // narrows its own binder; outside it the variable is not bound.
+                let mut inner: Vec<Formula> = sc.conditions.drain(start..).collect();
                 for (forall, vars) in groups.into_iter().rev() {
+                    let (mine, rest): (Vec<Formula>, Vec<Formula>) = inner.into_iter().partition(|c| {
+                        matches!(c, Formula::InSort(Term::Var(v), _) if vars.iter().any(|(n, _)| n == v))
+                    });
+                    inner = rest;
+                    if let Some(cond) = mine.into_iter().reduce(and) {
+                        f = if forall { Formula::Or(vec![Formula::Not(Box::new(cond)), f]) } else { and(cond, f) };
+                    }
                     f = Formula::Quant { forall, vars, body: Box::new(f) };
                 }
+                sc.conditions.extend(inner);
                 Some(f)
             }
             ExprKind::Ident(n) if n == "true" => Some(Formula::True),
