@@ -682,8 +682,8 @@ impl<'a> Checker<'a> {
                     }],
                     _ => vec![LawBody::Causal {
                         head: Head::False,
-                        cond: Formula::Not(Box::new(atom.clone())),
-                        prior: Some(atom),
+                        cond: and(Formula::Not(Box::new(atom.clone())), cond),
+                        prior: Some(and(atom, prior.unwrap_or(Formula::True))),
                     }],
                 }
             }
@@ -702,7 +702,8 @@ impl<'a> Checker<'a> {
             }
             Always => {
                 let f = self.formula(head_expr, sc)?;
-                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(and(Formula::Not(Box::new(f)), cond)) }]
+                let prior = and(and(Formula::Not(Box::new(f)), cond), prior.unwrap_or(Formula::True));
+                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(prior) }]
             }
             Impossible | Never => {
                 let f = self.formula(head_expr, sc)?;
