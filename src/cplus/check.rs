@@ -667,7 +667,10 @@ impl<'a> Checker<'a> {
         };
         Some(match law.form {
             Caused | Fact => each(self.heads(head_expr, sc, false)?, &cond, &prior),
-            PossiblyCaused | Default => each(self.heads(head_expr, sc, true)?, &cond, &prior),
+            PossiblyCaused | Default => jointly(self.heads(head_expr, sc, true)?)
+                .into_iter()
+                .map(|(head, others)| LawBody::Causal { head, cond: and(cond.clone(), others), prior: prior.clone() })
+                .collect(),
             Exogenous | Inertial | Rigid => {
                 let c = self.constant_term(head_expr, sc)?;
                 let dom = self.desc.constants[c.id].domain;
@@ -712,16 +715,16 @@ impl<'a> Checker<'a> {
             Causes | MayCause => {
                 let a = action.unwrap();
                 let mut bodies = Vec::new();
-                for head in self.heads(head_expr, sc, law.form == MayCause)? {
+                for (head, others) in jointly(self.heads(head_expr, sc, law.form == MayCause)?) {
                     let action_head = match &head {
                         Head::Atom(c, _) | Head::Default(c, _) => self.desc.constants[c.id].is_action(),
                         Head::False => false,
                     };
                     bodies.push(if action_head {
-                        LawBody::Causal { head, cond: and(a.clone(), cond.clone()), prior: prior.clone() }
+                        LawBody::Causal { head, cond: and(and(a.clone(), cond.clone()), others), prior: prior.clone() }
                     } else {
                         let p = and(and(a.clone(), cond.clone()), prior.clone().unwrap_or(Formula::True));
-                        LawBody::Causal { head, cond: Formula::True, prior: Some(p) }
+                        LawBody::Causal { head, cond: others, prior: Some(p) }
                     });
                 }
                 bodies
@@ -1238,6 +1241,22 @@ fn cmp_of(op: BinOp) -> Cmp {
         BinOp::Le | BinOp::TermLe => Cmp::Le,
         _ => Cmp::Ge,
     }
+}
+
+/// `default F` is `caused F if F`: where F is a conjunction, each of its atoms is caused only
+/// where all of F holds, so each default head is paired with the other atoms of F (`True` for
+/// a single head or a `caused` one).
+fn jointly(heads: Vec<Head>) -> Vec<(Head, Formula)> {
+    let atoms: Vec<Option<Formula>> = heads
+        .iter()
+        .map(|h| match h {
+            Head::Default(c, v) if heads.len() > 1 => Some(Formula::Atom(c.clone(), v.clone())),
+            _ => None,
+        })
+        .collect();
+    let others = |i: usize| atoms.iter().enumerate().filter(|(j, _)| *j != i).filter_map(|(_, a)| a.clone()).fold(Formula::True, and);
+    let others: Vec<Formula> = (0..heads.len()).map(others).collect();
+    heads.into_iter().zip(others).collect()
 }
 
 fn and(a: Formula, b: Formula) -> Formula {
