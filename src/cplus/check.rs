@@ -841,9 +841,16 @@ impl<'a> Checker<'a> {
                             self.diags.error(e.span, "a query item about fluents or actions needs a time stamp, e.g. `0: F` or `maxstep: F`");
                             continue;
                         }
+                        // A schematic variable's sort restriction selects the item's instances
+                        // (`0: p(B)` with B of a supersort of p's argument is about the p(B) that
+                        // exist); inside the stamp, so `k: F` keeps its shape.
                         let mut f = f;
                         for c in sc.conditions.drain(..) {
-                            f = and(f, c);
+                            let assume = |x: Formula| Formula::Or(vec![Formula::Not(Box::new(c.clone())), x]);
+                            f = match f {
+                                Formula::At(t, x) => Formula::At(t, Box::new(assume(*x))),
+                                x => assume(x),
+                            };
                         }
                         formulas.push(QueryItem { formula: f, vars: sc.free.into_iter().collect(), span: e.span });
                     }
