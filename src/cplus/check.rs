@@ -583,7 +583,8 @@ impl<'a> Checker<'a> {
             }
         }
         let dynamic = law.after.is_some()
-            || matches!(law.form, LawForm::Causes | LawForm::MayCause | LawForm::Increments | LawForm::Decrements | LawForm::Nonexecutable);
+            || matches!(law.form, LawForm::Causes | LawForm::MayCause | LawForm::Increments | LawForm::Decrements | LawForm::Nonexecutable)
+            || self.head_is_action(&law.head);
         let boolean = self.boolean();
         self.desc.constants.push(Constant {
             name: name.to_string(),
@@ -594,6 +595,16 @@ impl<'a> Checker<'a> {
             span: ab.span,
         });
         self.const_ids.insert((name.to_string(), args.len()), self.desc.constants.len() - 1);
+    }
+
+    /// A law caused about an action (`caused b if a`) is about a transition, as a dynamic law.
+    fn head_is_action(&self, e: &Expr) -> bool {
+        match &e.strip().kind {
+            ExprKind::Neg(a) => self.head_is_action(a),
+            ExprKind::Bin(BinOp::And, a, b) => self.head_is_action(a) || self.head_is_action(b),
+            ExprKind::Bin(BinOp::Eq, a, _) => self.head_is_action(a),
+            _ => e.as_app().and_then(|(n, args)| self.const_ids.get(&(n.to_string(), args.len()))).is_some_and(|&id| self.desc.constants[id].is_action()),
+        }
     }
 
     fn law(&mut self, law: &syntax::Law) {
