@@ -678,7 +678,7 @@ impl<'a> Checker<'a> {
         };
         Some(match law.form {
             Caused | Fact => each(self.heads(head_expr, sc, false)?, &cond, &prior),
-            PossiblyCaused | Default => jointly(self.heads(head_expr, sc, true)?)
+            PossiblyCaused | Default => jointly(self.heads(head_expr, sc, true)?, &self.desc)
                 .into_iter()
                 .map(|(head, others)| LawBody::Causal { head, cond: and(cond.clone(), others), prior: prior.clone() })
                 .collect(),
@@ -726,7 +726,7 @@ impl<'a> Checker<'a> {
             Causes | MayCause => {
                 let a = action.unwrap();
                 let mut bodies = Vec::new();
-                for (head, others) in jointly(self.heads(head_expr, sc, law.form == MayCause)?) {
+                for (head, others) in jointly(self.heads(head_expr, sc, law.form == MayCause)?, &self.desc) {
                     let action_head = match &head {
                         Head::Atom(c, _) | Head::Default(c, _) => self.desc.constants[c.id].is_action(),
                         Head::False => false,
@@ -1263,16 +1263,21 @@ fn cmp_of(op: BinOp) -> Cmp {
 
 /// `default F` is `caused F if F`: where F is a conjunction, each of its atoms is caused only
 /// where all of F holds, so each default head is paired with the other atoms of F (`True` for
-/// a single head or a `caused` one).
-fn jointly(heads: Vec<Head>) -> Vec<(Head, Formula)> {
-    let atoms: Vec<Option<Formula>> = heads
+/// a single head or a `caused` one). Fluents and actions of one head are at different times
+/// (`a may cause p & b`) and stay apart.
+fn jointly(heads: Vec<Head>, desc: &Description) -> Vec<(Head, Formula)> {
+    let atoms: Vec<Option<(bool, Formula)>> = heads
         .iter()
         .map(|h| match h {
-            Head::Default(c, v) if heads.len() > 1 => Some(Formula::Atom(c.clone(), v.clone())),
+            Head::Default(c, v) => Some((desc.constants[c.id].is_action(), Formula::Atom(c.clone(), v.clone()))),
             _ => None,
         })
         .collect();
-    let others = |i: usize| atoms.iter().enumerate().filter(|(j, _)| *j != i).filter_map(|(_, a)| a.clone()).fold(Formula::True, and);
+    let others = |i: usize| {
+        let kind = atoms[i].as_ref().map(|(k, _)| *k);
+        let same = atoms.iter().enumerate().filter(|(j, a)| *j != i && a.as_ref().map(|(k, _)| *k) == kind);
+        same.filter_map(|(_, a)| a.clone().map(|(_, f)| f)).fold(Formula::True, and)
+    };
     let others: Vec<Formula> = (0..heads.len()).map(others).collect();
     heads.into_iter().zip(others).collect()
 }
