@@ -1119,7 +1119,8 @@ fn components(desc: &Description) -> Vec<usize> {
         };
         edges[head].extend(cond);
     }
-    // Kind variables (`A :: exogenousAction`) may be any constant of a kind: join each kind.
+    // A kind variable's atom (`A :: exogenousAction`) has an edge to its proxy only, but keeps
+    // `not not` wherever it is a condition (see `compile`), so no loop through it goes unseen.
     tarjan(&edges)
 }
 
