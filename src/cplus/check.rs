@@ -612,7 +612,8 @@ impl<'a> Checker<'a> {
             }
         }
         let dynamic = law.after.is_some()
-            || matches!(law.form, LawForm::Causes | LawForm::MayCause | LawForm::Increments | LawForm::Decrements | LawForm::Nonexecutable);
+            || matches!(law.form, LawForm::Causes | LawForm::MayCause | LawForm::Increments | LawForm::Decrements | LawForm::Nonexecutable)
+            || self.head_is_action(&law.head);
         let boolean = self.boolean();
         self.desc.constants.push(Constant {
             name: name.to_string(),
@@ -623,6 +624,16 @@ impl<'a> Checker<'a> {
             span: ab.span,
         });
         self.const_ids.insert((name.to_string(), args.len()), self.desc.constants.len() - 1);
+    }
+
+    /// A law caused about an action (`caused b if a`) is about a transition, as a dynamic law.
+    fn head_is_action(&self, e: &Expr) -> bool {
+        match &e.strip().kind {
+            ExprKind::Neg(a) => self.head_is_action(a),
+            ExprKind::Bin(BinOp::And, a, b) => self.head_is_action(a) || self.head_is_action(b),
+            ExprKind::Bin(BinOp::Eq, a, _) => self.head_is_action(a),
+            _ => e.as_app().and_then(|(n, args)| self.const_ids.get(&(n.to_string(), args.len()))).is_some_and(|&id| self.desc.constants[id].is_action()),
+        }
     }
 
     fn law(&mut self, law: &syntax::Law) {
@@ -680,8 +691,10 @@ impl<'a> Checker<'a> {
         if let Some(ab) = &law.unless {
             let f = self.formula(ab, sc)?;
             let not_ab = Formula::Not(Box::new(f));
-            let dynamic = prior.is_some() || action.is_some() || law.form == LawForm::Nonexecutable;
-            if dynamic && law.form != LawForm::Nonexecutable {
+            // Beside the action formula in the laws about one (their `if` part is read with
+            // it: an action head's `if`, a contribution's condition), else in `after`.
+            let with_action = action.is_some() || law.form == LawForm::Nonexecutable;
+            if prior.is_some() && !with_action {
                 prior = Some(and(prior.unwrap_or(Formula::True), not_ab));
             } else {
                 cond = and(cond, not_ab);
@@ -694,7 +707,10 @@ impl<'a> Checker<'a> {
         };
         Some(match law.form {
             Caused | Fact => each(self.heads(head_expr, sc, false)?, &cond, &prior),
-            PossiblyCaused | Default => each(self.heads(head_expr, sc, true)?, &cond, &prior),
+            PossiblyCaused | Default => jointly(self.heads(head_expr, sc, true)?, &self.desc)
+                .into_iter()
+                .map(|(head, others)| LawBody::Causal { head, cond: and(cond.clone(), others), prior: prior.clone() })
+                .collect(),
             Exogenous | Inertial | Rigid => {
                 let c = self.constant_term(head_expr, sc)?;
                 let dom = self.desc.constants[c.id].domain;
@@ -709,8 +725,8 @@ impl<'a> Checker<'a> {
                     }],
                     _ => vec![LawBody::Causal {
                         head: Head::False,
-                        cond: Formula::Not(Box::new(atom.clone())),
-                        prior: Some(atom),
+                        cond: and(Formula::Not(Box::new(atom.clone())), cond),
+                        prior: Some(and(atom, prior.unwrap_or(Formula::True))),
                     }],
                 }
             }
@@ -729,7 +745,8 @@ impl<'a> Checker<'a> {
             }
             Always => {
                 let f = self.formula(head_expr, sc)?;
-                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(and(Formula::Not(Box::new(f)), cond)) }]
+                let prior = and(and(Formula::Not(Box::new(f)), cond), prior.unwrap_or(Formula::True));
+                vec![LawBody::Causal { head: Head::False, cond: Formula::True, prior: Some(prior) }]
             }
             Impossible | Never => {
                 let f = self.formula(head_expr, sc)?;
@@ -738,16 +755,16 @@ impl<'a> Checker<'a> {
             Causes | MayCause => {
                 let a = action.unwrap();
                 let mut bodies = Vec::new();
-                for head in self.heads(head_expr, sc, law.form == MayCause)? {
+                for (head, others) in jointly(self.heads(head_expr, sc, law.form == MayCause)?, &self.desc) {
                     let action_head = match &head {
                         Head::Atom(c, _) | Head::Default(c, _) => self.desc.constants[c.id].is_action(),
                         Head::False => false,
                     };
                     bodies.push(if action_head {
-                        LawBody::Causal { head, cond: and(a.clone(), cond.clone()), prior: prior.clone() }
+                        LawBody::Causal { head, cond: and(and(a.clone(), cond.clone()), others), prior: prior.clone() }
                     } else {
                         let p = and(and(a.clone(), cond.clone()), prior.clone().unwrap_or(Formula::True));
-                        LawBody::Causal { head, cond: Formula::True, prior: Some(p) }
+                        LawBody::Causal { head, cond: others, prior: Some(p) }
                     });
                 }
                 bodies
@@ -760,6 +777,8 @@ impl<'a> Checker<'a> {
                 }
                 let amount = self.term(law.amount.as_ref()?, None, sc)?;
                 let amount = if law.form == Decrements { Term::Neg(Box::new(amount)) } else { amount };
+                // `after H` is about the state the action starts in, as the `if` part is.
+                let cond = and(cond, prior.unwrap_or(Formula::True));
                 vec![LawBody::Increment { action: action.unwrap(), target, amount, cond }]
             }
         })
@@ -862,9 +881,16 @@ impl<'a> Checker<'a> {
                             self.diags.error(e.span, "a query item about fluents or actions needs a time stamp, e.g. `0: F` or `maxstep: F`");
                             continue;
                         }
+                        // A schematic variable's sort restriction selects the item's instances
+                        // (`0: p(B)` with B of a supersort of p's argument is about the p(B) that
+                        // exist); inside the stamp, so `k: F` keeps its shape.
                         let mut f = f;
                         for c in sc.conditions.drain(..) {
-                            f = and(f, c);
+                            let assume = |x: Formula| Formula::Or(vec![Formula::Not(Box::new(c.clone())), x]);
+                            f = match f {
+                                Formula::At(t, x) => Formula::At(t, Box::new(assume(*x))),
+                                x => assume(x),
+                            };
                         }
                         formulas.push(QueryItem { formula: f, vars: sc.free.into_iter().collect(), span: e.span });
                     }
@@ -955,13 +981,25 @@ impl<'a> Checker<'a> {
                         _ => groups.push((b.forall, vec![(b.var.clone(), d)])),
                     }
                 }
+                let start = sc.conditions.len();
                 sc.bound.push(frame);
                 let f = self.formula(body, sc);
                 sc.bound.pop();
                 let mut f = f?;
+                // A bound variable's sort restriction (`B :: big` as an argument of sort `obj`)
+                // narrows its own binder; outside it the variable is not bound.
+                let mut inner: Vec<Formula> = sc.conditions.drain(start..).collect();
                 for (forall, vars) in groups.into_iter().rev() {
+                    let (mine, rest): (Vec<Formula>, Vec<Formula>) = inner.into_iter().partition(|c| {
+                        matches!(c, Formula::InSort(Term::Var(v), _) if vars.iter().any(|(n, _)| n == v))
+                    });
+                    inner = rest;
+                    if let Some(cond) = mine.into_iter().reduce(and) {
+                        f = if forall { Formula::Or(vec![Formula::Not(Box::new(cond)), f]) } else { and(cond, f) };
+                    }
                     f = Formula::Quant { forall, vars, body: Box::new(f) };
                 }
+                sc.conditions.extend(inner);
                 Some(f)
             }
             ExprKind::Ident(n) if n == "true" => Some(Formula::True),
@@ -1273,6 +1311,27 @@ fn cmp_of(op: BinOp) -> Cmp {
         BinOp::Le | BinOp::TermLe => Cmp::Le,
         _ => Cmp::Ge,
     }
+}
+
+/// `default F` is `caused F if F`: where F is a conjunction, each of its atoms is caused only
+/// where all of F holds, so each default head is paired with the other atoms of F (`True` for
+/// a single head or a `caused` one). Fluents and actions of one head are at different times
+/// (`a may cause p & b`) and stay apart.
+fn jointly(heads: Vec<Head>, desc: &Description) -> Vec<(Head, Formula)> {
+    let atoms: Vec<Option<(bool, Formula)>> = heads
+        .iter()
+        .map(|h| match h {
+            Head::Default(c, v) => Some((desc.constants[c.id].is_action(), Formula::Atom(c.clone(), v.clone()))),
+            _ => None,
+        })
+        .collect();
+    let others = |i: usize| {
+        let kind = atoms[i].as_ref().map(|(k, _)| *k);
+        let same = atoms.iter().enumerate().filter(|(j, a)| *j != i && a.as_ref().map(|(k, _)| *k) == kind);
+        same.filter_map(|(_, a)| a.clone().map(|(_, f)| f)).fold(Formula::True, and)
+    };
+    let others: Vec<Formula> = (0..heads.len()).map(others).collect();
+    heads.into_iter().zip(others).collect()
 }
 
 fn and(a: Formula, b: Formula) -> Formula {
