@@ -161,7 +161,7 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
     let t0 = std::time::Instant::now();
     match side {
         Side::Asp { file } => {
-            let text = std::fs::read_to_string(file).map_err(|e| CompareError::Input(format!("{}: {e}", file.display())))?;
+            let text = crate::diag::read_text(file).map_err(|e| CompareError::Input(e.located(&file.display().to_string())))?;
             if !text.contains("#program step(") {
                 return Err(CompareError::Input(format!(
                     "{}: no `#program step(t).` part: a hand-written encoding has the parts base, step(t) and check(t) (see encodings/blocks.lp)",

@@ -60,22 +60,9 @@ impl SourceMap {
         &f.text[span.lo as usize..span.hi as usize]
     }
 
-    /// 1-based line and column (in bytes) of the start of a span; lines end as in
-    /// [`lines_with_endings`].
+    /// 1-based line and column (in bytes) of the start of a span.
     pub fn line_col(&self, span: Span) -> (usize, usize) {
-        let text = &self.file(span.file).text;
-        let lo = (span.lo as usize).min(text.len());
-        let mut start = 0;
-        let mut line = 1;
-        for (content, ending) in lines_with_endings(text) {
-            let end = start + content.len() + ending.len();
-            if lo < end || ending.is_empty() {
-                break;
-            }
-            start = end;
-            line += 1;
-        }
-        (line, lo - start + 1)
+        line_col(&self.file(span.file).text, span.lo as usize)
     }
 
     /// `file:line:col` of a span.
@@ -83,6 +70,63 @@ impl SourceMap {
         let (l, c) = self.line_col(span);
         format!("{}:{l}:{c}", self.file(span.file).name)
     }
+}
+
+/// 1-based line and column (in bytes) of byte `lo` of `text`; lines end as in
+/// [`lines_with_endings`].
+pub fn line_col(text: &str, lo: usize) -> (usize, usize) {
+    let lo = lo.min(text.len());
+    let mut start = 0;
+    let mut line = 1;
+    for (content, ending) in lines_with_endings(text) {
+        let end = start + content.len() + ending.len();
+        if lo < end || ending.is_empty() {
+            break;
+        }
+        start = end;
+        line += 1;
+    }
+    (line, lo - start + 1)
+}
+
+/// Why a file has no text.
+pub enum ReadError {
+    Io(std::io::Error),
+    /// Not UTF-8: the text with U+FFFD for each bad sequence (the same bytes before the first),
+    /// and the offset and value of the first bad byte.
+    NotUtf8 { lossy: String, at: usize, byte: u8 },
+}
+
+impl ReadError {
+    /// What is wrong, without the file's name or place.
+    pub fn message(&self) -> String {
+        match self {
+            ReadError::Io(e) => e.to_string(),
+            ReadError::NotUtf8 { byte, .. } => format!("the file is not UTF-8 text (byte 0x{byte:02X} here); save it as UTF-8"),
+        }
+    }
+
+    /// `name: what`, or `name:line:col: what` for the first byte that is not UTF-8.
+    pub fn located(&self, name: &str) -> String {
+        match self {
+            ReadError::Io(_) => format!("{name}: {}", self.message()),
+            ReadError::NotUtf8 { lossy, at, .. } => {
+                let (l, c) = line_col(lossy, *at);
+                format!("{name}:{l}:{c}: {}", self.message())
+            }
+        }
+    }
+}
+
+/// A file's text. `read_to_string` would say only "stream did not contain valid UTF-8", not
+/// where, and a Latin-1 comment in an old CCalc file is a likely cause worth pointing at.
+pub fn read_text(path: &Path) -> Result<String, ReadError> {
+    let bytes = std::fs::read(path).map_err(ReadError::Io)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let byte = e.as_bytes()[at];
+        ReadError::NotUtf8 { lossy: String::from_utf8_lossy(e.as_bytes()).into_owned(), at, byte }
+    })
 }
 
 /// The lines of `text`, each with its ending: `"\n"`, `"\r\n"`, `"\r"`, or `""` for a last line

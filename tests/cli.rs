@@ -375,3 +375,19 @@ fn the_text_listing_streams_its_models_and_counts_what_it_printed() {
     assert_eq!(code, 0);
     assert!(out.contains("Solution 2:") && out.trim_end().ends_with("SATISFIABLE  Models: 2+  Maxstep: 5"), "{out}");
 }
+
+#[test]
+fn a_file_that_is_not_utf8_is_an_error_at_its_first_bad_byte() {
+    let dir = std::env::temp_dir().join(format!("causeway-latin1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lp, scene) = (dir.join("latin1.lp"), dir.join("latin1.toml"));
+    std::fs::write(&lp, b"#program base.\n% caf\xe9\n").unwrap();
+    std::fs::write(&scene, b"# caf\xe9\n").unwrap();
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", lp.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("latin1.lp:2:6: the file is not UTF-8 text (byte 0xE9 here)"), "{err}");
+    let (code, _, err) = causeway(&["perceive", scene.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("latin1.toml: line 1, column 6: the file is not UTF-8 text (byte 0xE9 here)"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

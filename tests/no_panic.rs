@@ -25,9 +25,10 @@ fn truncated_files_do_not_panic() {
     let scratch = std::env::temp_dir().join(format!("causeway-no-panic-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).unwrap();
     for f in &files {
-        let text = std::fs::read_to_string(f).unwrap();
+        // Bytes: a diagnostics test may be a file that is not UTF-8.
+        let text = std::fs::read(f).unwrap();
         // Cut after every period and in the middle of every statement.
-        let cuts = text.char_indices().filter(|(_, c)| *c == '.' || *c == '(' || *c == ':').map(|(i, _)| i);
+        let cuts = text.iter().enumerate().filter(|(_, c)| matches!(c, b'.' | b'(' | b':')).map(|(i, _)| i);
         for cut in cuts.chain([text.len()]) {
             let copy = scratch.join(f.file_name().unwrap());
             std::fs::write(&copy, &text[..cut]).unwrap();

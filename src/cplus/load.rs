@@ -51,10 +51,17 @@ impl Loader<'_> {
         if self.seen.contains(&canonical) {
             return; // a diamond include: the file's statements are already in
         }
-        let text = match std::fs::read_to_string(path) {
+        let text = match crate::diag::read_text(path) {
             Ok(t) => t,
-            Err(e) => {
-                self.diags.error(included_at, format!("cannot read {}: {e}", path.display()));
+            Err(e @ crate::diag::ReadError::Io(_)) => {
+                self.diags.error(included_at, format!("cannot read {}: {}", path.display(), e.message()));
+                return;
+            }
+            // Located in the file itself; its lossy text keeps the bytes before `at`, so the
+            // snippet shows the line, and nothing of it is parsed.
+            Err(ref e @ crate::diag::ReadError::NotUtf8 { ref lossy, at, .. }) => {
+                let id = self.sources.add(path, path.display().to_string(), lossy.clone());
+                self.diags.error(Span::new(id, at, at + '\u{FFFD}'.len_utf8()), e.message());
                 return;
             }
         };

@@ -59,14 +59,31 @@ pub(crate) fn toml_error(path: &Path, text: &str, err: &toml::de::Error) -> Perc
     let message = err.message().to_string();
     match err.span() {
         Some(span) => {
-            // Count characters, not bytes, and never slice inside one.
-            let before: String = text.char_indices().take_while(|(i, _)| *i < span.start).map(|(_, c)| c).collect();
-            let line = before.matches('\n').count() + 1;
-            let column = before.chars().rev().take_while(|&c| c != '\n').count() + 1;
+            let (line, column) = line_column(text, span.start);
             PerceptionError::at(path, line, column, message)
         }
         None => PerceptionError::file(path, message),
     }
+}
+
+/// Line and column of byte `offset` of `text`, counting characters, not bytes, and never
+/// slicing inside one.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before: String = text.char_indices().take_while(|(i, _)| *i < offset).map(|(_, c)| c).collect();
+    let line = before.matches('\n').count() + 1;
+    let column = before.chars().rev().take_while(|&c| c != '\n').count() + 1;
+    (line, column)
+}
+
+/// A file's text; one that is not UTF-8 is an error at its first bad byte.
+pub(crate) fn read_text(path: &Path) -> Result<String> {
+    crate::diag::read_text(path).map_err(|e| match &e {
+        crate::diag::ReadError::NotUtf8 { lossy, at, .. } => {
+            let (line, column) = line_column(lossy, *at);
+            PerceptionError::at(path, line, column, e.message())
+        }
+        crate::diag::ReadError::Io(_) => PerceptionError::file(path, e.message()),
+    })
 }
 
 pub type Result<T> = std::result::Result<T, PerceptionError>;

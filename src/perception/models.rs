@@ -135,7 +135,7 @@ pub struct ModelDb {
 
 impl ModelDb {
     pub fn load(path: &Path) -> Result<ModelDb> {
-        let text = std::fs::read_to_string(path).map_err(|e| PerceptionError::file(path, e.to_string()))?;
+        let text = super::error::read_text(path)?;
         Self::parse(&text).map_err(|e| match e {
             ParseError::Toml(err) => toml_error(path, &text, &err),
             ParseError::Invalid(msg) => PerceptionError::file(path, msg),

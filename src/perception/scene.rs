@@ -165,7 +165,7 @@ pub struct Placed {
 
 impl Scene {
     pub fn load(path: &Path, db: &ModelDb) -> Result<(Scene, Vec<Placed>)> {
-        let text = std::fs::read_to_string(path).map_err(|e| PerceptionError::file(path, e.to_string()))?;
+        let text = super::error::read_text(path)?;
         let scene: Scene = toml::from_str(&text).map_err(|e| toml_error(path, &text, &e))?;
         let placed = scene.validate(db).map_err(|e| e.in_file(path))?;
         Ok((scene, placed))
