@@ -129,13 +129,14 @@ impl Builder {
         };
         let (expected, wants_name) = match &e.variant {
             ErrorVariant::ParsingError { positives, .. } => {
-                (describe_expected(positives), positives.iter().any(|r| matches!(r, Rule::ident | Rule::sort_name)))
+                (describe_expected(positives), positives.iter().any(|r| matches!(r, Rule::ident | Rule::sort_name | Rule::object_item)))
             }
             ErrorVariant::CustomError { message } => (message.clone(), false),
         };
         let word: String = text.get(lo..).unwrap_or("").chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
         let message = if wants_name && Grammar::parse(Rule::keyword, &word).is_ok_and(|p| p.as_str() == word) {
-            format!("syntax error: `{word}` is a keyword of the language and cannot be a name")
+            let whose = if word == "not" { "of ASP (clingo's negation)" } else { "of the language" };
+            format!("syntax error: `{word}` is a keyword {whose} and cannot be a name")
         } else {
             "syntax error".to_string()
         };
