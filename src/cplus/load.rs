@@ -18,7 +18,7 @@ pub struct Loaded {
 
 /// Read the given files (in order, as one description).
 pub fn load(paths: &[PathBuf], sources: &mut SourceMap, diags: &mut Diagnostics) -> Loaded {
-    let mut l = Loader { sources, diags, macros: HashMap::new(), stack: Vec::new(), seen: Vec::new(), out: Vec::new() };
+    let mut l = Loader { sources, diags, macros: HashMap::new(), stack: Vec::new(), seen: Vec::new(), out: Vec::new(), expanded: 0, statement: Span::default() };
     for p in paths {
         l.file(p, None);
     }
@@ -33,9 +33,17 @@ struct Loader<'a> {
     stack: Vec<PathBuf>,
     seen: Vec<PathBuf>,
     out: Vec<Stmt>,
+    /// Terms macros have produced in the statement being expanded; past
+    /// [`MAX_EXPANSION_SIZE`] expansion stops (one error per statement).
+    expanded: usize,
+    /// The statement being expanded.
+    statement: Span,
 }
 
 const MAX_EXPANSION_DEPTH: usize = 64;
+/// Terms macros may produce in one statement: macros that each use the one before twice double
+/// at every level, and 40 levels ran out of memory instead of ending with an error.
+const MAX_EXPANSION_SIZE: usize = 1_000_000;
 
 impl Loader<'_> {
     fn file(&mut self, path: &Path, included_at: Option<Span>) {
@@ -96,8 +104,15 @@ impl Loader<'_> {
                     }
                 }
                 node => {
+                    self.statement = s.span;
+                    self.expanded = 0;
+                    let errors = self.diags.error_count();
                     let node = self.expand_statement(node);
-                    self.out.push(Stmt { node, span: s.span });
+                    // A statement whose macros could not be expanded is left out: the
+                    // placeholders standing for them would only give errors of their own.
+                    if self.diags.error_count() == errors {
+                        self.out.push(Stmt { node, span: s.span });
+                    }
                 }
             }
         }
@@ -210,6 +225,9 @@ impl Loader<'_> {
             );
             return Expr::new(ExprKind::Int(0), span);
         }
+        if self.expanded > MAX_EXPANSION_SIZE {
+            return Expr::new(ExprKind::Int(0), span);
+        }
         if let Some(cond) = &def.condition {
             let cond = substitute(cond, &args);
             match super::eval::ground_truth(&cond) {
@@ -219,6 +237,14 @@ impl Loader<'_> {
                     self.diags.error(cond.span, format!("the `where` condition of macro `{name}` is not ground here"));
                 }
             }
+        }
+        self.expanded += substituted_size(&def.body, &args);
+        if self.expanded > MAX_EXPANSION_SIZE {
+            self.diags.push(
+                crate::diag::Diagnostic::error(self.statement, format!("macros make this statement larger than {MAX_EXPANSION_SIZE} terms"))
+                    .with_help(format!("the limit was passed expanding `{name}`; macros that each use another one several times grow exponentially with their nesting")),
+            );
+            return Expr::new(ExprKind::Int(0), span);
         }
         let body = substitute(&def.body, &args);
         let expanded = self.expand(body, depth + 1);
@@ -238,6 +264,24 @@ fn expand_sort(s: SortRef, x: &mut impl FnMut(Expr) -> Expr) -> SortRef {
 }
 
 /// The macro body with `#k` replaced by the k-th argument.
+/// The number of terms of `body` with `args` substituted, counted before building it.
+fn substituted_size(body: &Expr, args: &[Expr]) -> usize {
+    let size = |e: &Expr| {
+        let mut n = 0;
+        e.walk(&mut |_| n += 1);
+        n
+    };
+    let arg_sizes: Vec<usize> = args.iter().map(size).collect();
+    let mut n = 0;
+    body.walk(&mut |e| {
+        n += match e.kind {
+            ExprKind::Param(k) if k >= 1 && k <= args.len() => arg_sizes[k - 1],
+            _ => 1,
+        }
+    });
+    n
+}
+
 fn substitute(body: &Expr, args: &[Expr]) -> Expr {
     let kind = match &body.kind {
         ExprKind::Param(k) if *k >= 1 && *k <= args.len() => {
