@@ -10,7 +10,7 @@
 
 use crate::cplus::check::CheckOptions;
 use crate::cplus::desc::{Description, MaxStep};
-use crate::cplus::read::read_description;
+use crate::cplus::read::{NO_QUERY, pick_query, read_description};
 use crate::cplus::translate::{Encoding, Origin, Program, translate};
 use crate::solve::{Answer, History, OracleCalls, Outcome, SolveOptions, solve_program};
 use std::cell::RefCell;
@@ -187,13 +187,11 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
                 options.oracle_predicates = i.oracle_predicates.clone();
             }
             let (desc, sources, mut diags) = read_description(&files, &options, false);
-            let query = match req.query {
-                Some(l) => desc.query(l).cloned(),
-                None => desc.default_query().cloned(),
-            };
-            if !diags.has_errors() && query.is_none() {
-                diags.error(None, format!("{}: no such query", file.display()));
+            let query = pick_query(&desc, req.query).and_then(|q| q.ok_or_else(|| NO_QUERY.to_string()));
+            if !diags.has_errors() && let Err(m) = &query {
+                diags.error(None, format!("{}: {m}", file.display()));
             }
+            let query = query.ok();
             let program = if diags.has_errors() {
                 Program::default()
             } else {

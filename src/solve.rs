@@ -223,8 +223,26 @@ impl std::fmt::Display for SolveError {
     }
 }
 
-fn options_error(e: ClingoError) -> SolveError {
-    SolveError::Options(e.to_string())
+/// clingo's complaint about the solver options, without the C API's wrapping (`InternalError:
+/// Call to clingo_control_new() failed, code: Logic, last: In context '<libclingo>': `).
+fn options_error(e: ClingoError, solver_args: &[String]) -> SolveError {
+    let text = e.to_string();
+    let what = text.rsplit_once("last: ").map_or(text.as_str(), |(_, w)| w);
+    let what = what.strip_prefix("In context '<libclingo>': ").unwrap_or(what);
+    // The number of models is our positional argument, so a bare word is a second one, which
+    // clingo names only as 'Positional Option'.
+    if what.contains("'Positional Option'") {
+        let bare: Vec<String> = solver_args
+            .iter()
+            .enumerate()
+            .filter(|(i, a)| !a.starts_with('-') && !(*i > 0 && solver_args[i - 1].starts_with('-') && !solver_args[i - 1].contains('=')))
+            .map(|(_, a)| format!("`{a}`"))
+            .collect();
+        if !bare.is_empty() {
+            return SolveError::Options(format!("{} is no option: clingo's options start with - or --", bare.join(", ")));
+        }
+    }
+    SolveError::Options(what.to_string())
 }
 
 /// The program's three parts, a parse error being the program's fault, not causeway's.
@@ -576,7 +594,7 @@ fn search_program(
     let decoder = Decoder::new(desc);
     match watcher {
         None => {
-            let ctl = clingo::control(args).map_err(options_error)?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
+            let ctl = clingo::control(args).map_err(|e| options_error(e, &opts.solver_args))?.register_control_context(Ctx { non: Non, observer: Non, propagator: Non, functions });
             horizons(ctl, program, opts, oracle, hook, &decoder, start, None)
         }
         Some(watcher) => {
@@ -584,7 +602,7 @@ fn search_program(
             let bridge = Bridge { watcher, actions: ActionLits::default(), watching: watching.clone() };
             // A control with a propagator is never freed by the crate (B1, about 385 KB): one
             // per query, and the experiment runs each query in its own process.
-            let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions }).map_err(options_error)?;
+            let ctl = clingo::control_with_context(args, Ctx { non: Non, observer: Non, propagator: bridge, functions }).map_err(|e| options_error(e, &opts.solver_args))?;
             horizons(ctl, program, opts, oracle, hook, &decoder, start, Some(watching))
         }
     }
@@ -1381,6 +1399,11 @@ pub fn clingo_app(args: &[String]) -> i32 {
             return 2;
         }
     };
+    // clingo reads a directory as an empty program and answers SATISFIABLE.
+    if let Some(dir) = args.iter().filter_map(|a| a.to_str().ok()).find(|a| !a.starts_with('-') && std::path::Path::new(a).is_dir()) {
+        eprintln!("error: {dir} is a directory, not a program file");
+        return 1;
+    }
     let ptrs: Vec<*const std::os::raw::c_char> = args.iter().map(|a| a.as_ptr()).collect();
     let _lock = CLINGO.lock().unwrap_or_else(|p| p.into_inner());
     // Every callback unset: clingo's own name, options, main loop and printer.

@@ -112,6 +112,9 @@ fn timeout_during_enumeration_keeps_the_models_found() {
 fn clingo_rejecting_options_or_an_encoding_is_the_users_error_not_an_internal_one() {
     let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--bogus"]);
     assert_eq!(code, 2, "a usage error: {err}");
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "-t 2 garbage"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("`garbage` is no option") && !err.contains("Positional Option") && !err.contains("InternalError"), "{err}");
     let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--models=3"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("`--models K`"), "{err}");
@@ -390,4 +393,26 @@ fn a_file_that_is_not_utf8_is_an_error_at_its_first_bad_byte() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("latin1.toml: line 1, column 6: the file is not UTF-8 text (byte 0xE9 here)"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_missing_query_is_named_as_such_by_every_command() {
+    let file = std::env::temp_dir().join(format!("causeway-no-query-{}.cp", std::process::id()));
+    std::fs::write(&file, ":- sorts s.\n").unwrap();
+    let f = file.to_str().unwrap();
+    let (code, _, err) = causeway(&["compare", f, f]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("the description has no query"), "{err}");
+    let (code, _, err) = causeway(&["solve", f, "--query", "3"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("no query with label 3; the description has no query"), "{err}");
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn the_clingo_application_refuses_a_directory_for_a_program() {
+    // clingo itself reads it as an empty program and answers SATISFIABLE.
+    let (code, out, err) = causeway(&["clingo", "tests"]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(err.contains("tests is a directory") && !out.contains("SATISFIABLE"), "{out}{err}");
 }

@@ -4,9 +4,8 @@ use super::output::say;
 use super::{EXIT_INPUT, EXIT_INTERNAL, EXIT_TIMEOUT};
 use crate::cplus::check::CheckOptions;
 use crate::cplus::desc::{Description, MaxStep, Query};
-use crate::cplus::read::read_description;
+use crate::cplus::read::{NO_QUERY, pick_query, read_description};
 use crate::cplus::translate::{Encoding, Program, translate};
-use crate::diag::Diagnostics;
 use crate::solve::{Answer, History, Outcome, Progress, Search, SolveError, SolveOptions, Verdict, search, solve};
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -110,9 +109,9 @@ pub struct Prepared {
 pub fn prepare(input: &InputArgs, check: &CheckOptions, need_query: bool) -> Result<Prepared, ExitCode> {
     let t0 = Instant::now();
     let (desc, sources, mut diags) = read_description(&input.files, check, input.strict);
-    let query = if diags.has_errors() { None } else { pick_query(&desc, input.query.as_deref(), &mut diags) };
+    let query = if diags.has_errors() { None } else { pick_query(&desc, input.query.as_deref()).unwrap_or_else(|m| { diags.error(None, m); None }) };
     if need_query && query.is_none() && !diags.has_errors() {
-        diags.error(None, "the description has no query; add `:- query …` or choose one with --query");
+        diags.error(None, NO_QUERY);
     }
     let program = if diags.has_errors() {
         Program::default()
@@ -126,20 +125,6 @@ pub fn prepare(input: &InputArgs, check: &CheckOptions, need_query: bool) -> Res
         return Err(ExitCode::from(EXIT_INPUT));
     }
     Ok(Prepared { desc, query, program, translate_s: t0.elapsed().as_secs_f64() })
-}
-
-fn pick_query(desc: &Description, label: Option<&str>, diags: &mut Diagnostics) -> Option<Query> {
-    match label {
-        Some(l) => match desc.query(l) {
-            Some(q) => Some(q.clone()),
-            None => {
-                let labels: Vec<&str> = desc.queries.iter().map(|q| q.label.as_str()).collect();
-                diags.error(None, format!("no query with label {l}; the description has: {}", labels.join(", ")));
-                None
-            }
-        },
-        None => desc.default_query().cloned(),
-    }
 }
 
 pub fn parse_maxstep(s: &str) -> Result<MaxStep, String> {
