@@ -98,7 +98,8 @@ impl<'a> Checker<'a> {
 
     fn int(&mut self, e: &Expr) -> Option<i64> {
         let max_additive = self.desc.max_additive;
-        let v = ground_int(e, &|n| (n == "maxAdditive").then_some(max_additive).flatten());
+        let names = |n: &str| (n == "maxAdditive").then_some(max_additive).flatten();
+        let v = ground_int(e, &names);
         if let Some(msg) = v.and_then(super::eval::out_of_range) {
             self.diags.error(e.span, msg);
             return None;
@@ -123,7 +124,10 @@ impl<'a> Checker<'a> {
                             format!("define it as a macro (`:- macros {n} -> …`) before this point, or include this file from one that does")
                         }),
                 ),
-                None => self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros"),
+                None => match super::eval::evaluate(e, &names) {
+                    Err(u) => self.diags.error(u.span, u.why),
+                    Ok(_) => self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros"),
+                },
             }
         }
         v

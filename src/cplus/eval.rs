@@ -3,6 +3,7 @@
 //! modulo with the sign of the divisor), as CCalc evaluates them.
 
 use super::syntax::{BinOp, Expr, ExprKind};
+use crate::diag::Span;
 
 /// The largest magnitude of an integer in a description. clingo's numbers are 32-bit, and an
 /// interval ending at `i32::MAX` never ends; beyond that, values would wrap around silently.
@@ -15,20 +16,38 @@ pub fn out_of_range(n: i64) -> Option<String> {
 
 /// The value of a ground integer expression; `names` resolves identifiers such as `maxAdditive`.
 pub fn ground_int(e: &Expr, names: &dyn Fn(&str) -> Option<i64>) -> Option<i64> {
+    evaluate(e, names).ok().flatten()
+}
+
+/// An operation of a ground expression whose operands have values but it has none.
+pub struct Undefined {
+    pub span: Span,
+    pub why: &'static str,
+}
+
+/// The value of an integer expression: `None` if it is not ground (or not arithmetic), an error
+/// naming the operation if it is but has no value (a division or `mod` by zero, an overflow of
+/// 64 bits), which "not an integer" would misdescribe.
+pub fn evaluate(e: &Expr, names: &dyn Fn(&str) -> Option<i64>) -> Result<Option<i64>, Undefined> {
+    let undefined = |why| Err(Undefined { span: e.span, why });
+    let overflow = |v: Option<i64>| v.map_or_else(|| undefined("the value is beyond 64-bit integers"), |v| Ok(Some(v)));
     match &e.kind {
-        ExprKind::Int(n) => Some(*n),
-        ExprKind::Group(a) => ground_int(a, names),
-        ExprKind::Neg(a) => ground_int(a, names)?.checked_neg(),
-        ExprKind::Ident(n) => names(n),
-        ExprKind::App(f, args) if f == "abs" && args.len() == 1 => ground_int(&args[0], names)?.checked_abs(),
-        ExprKind::App(f, args) if (f == "min" || f == "max") && args.len() == 2 => {
-            let (a, b) = (ground_int(&args[0], names)?, ground_int(&args[1], names)?);
-            Some(if f == "min" { a.min(b) } else { a.max(b) })
-        }
-        ExprKind::Bin(op, a, b) if op.is_arithmetic() => {
-            arith(*op, ground_int(a, names)?, ground_int(b, names)?)
-        }
-        _ => None,
+        ExprKind::Int(n) => Ok(Some(*n)),
+        ExprKind::Ident(n) => Ok(names(n)),
+        ExprKind::Group(a) => evaluate(a, names),
+        ExprKind::Neg(a) => evaluate(a, names)?.map_or(Ok(None), |x| overflow(x.checked_neg())),
+        ExprKind::App(f, args) if f == "abs" && args.len() == 1 => evaluate(&args[0], names)?.map_or(Ok(None), |x| overflow(x.checked_abs())),
+        ExprKind::App(f, args) if (f == "min" || f == "max") && args.len() == 2 => match (evaluate(&args[0], names)?, evaluate(&args[1], names)?) {
+            (Some(a), Some(b)) => Ok(Some(if f == "min" { a.min(b) } else { a.max(b) })),
+            _ => Ok(None),
+        },
+        ExprKind::Bin(op, a, b) if op.is_arithmetic() => match (evaluate(a, names)?, evaluate(b, names)?) {
+            (Some(_), Some(0)) if *op == BinOp::Div => undefined("division by zero"),
+            (Some(_), Some(0)) if *op == BinOp::Mod => undefined("`mod` by zero"),
+            (Some(x), Some(y)) => overflow(arith(*op, x, y)),
+            _ => Ok(None),
+        },
+        _ => Ok(None),
     }
 }
 
