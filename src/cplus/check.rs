@@ -229,6 +229,18 @@ impl<'a> Checker<'a> {
                     }
                 }
                 ObjectItem::Name(sig) if sig.args.is_empty() => {
+                    // Names a formula reads otherwise: the object would be accepted and never
+                    // meant (`c=maxstep` is the length), or listed as a Boolean (`c=false`).
+                    let meaning = match sig.name.as_str() {
+                        "maxstep" => Some("the query's length"),
+                        "none" => Some("the value of a `+none` constant that has none"),
+                        "true" | "false" if s != self.sort_ids["boolean"] => Some("a truth value, of sort boolean"),
+                        _ => None,
+                    };
+                    if let Some(meaning) = meaning {
+                        self.diags.error(sig.span, format!("`{}` cannot name an object: it is {meaning}", sig.name));
+                        continue;
+                    }
                     self.objects.insert(sig.name.clone());
                     members.push(Value::Id(sig.name.clone()));
                 }
