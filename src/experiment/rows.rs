@@ -14,17 +14,18 @@ pub fn key(row: &Value) -> Option<(String, String, usize, usize)> {
 }
 
 /// Read a runs file; a missing file has no rows. A line that is not JSON (a run killed while
-/// writing) is reported and skipped.
+/// writing) is reported and skipped, also one cut inside a character: read as one text, such a
+/// line made the whole file unreadable, and the experiment could not resume.
 pub fn read(path: &Path) -> Result<Vec<Value>, String> {
-    let text = match std::fs::read_to_string(path) {
+    let bytes = match std::fs::read(path) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
         Err(e) => return Err(format!("cannot read {}: {e}", path.display())),
     };
     let mut rows = Vec::new();
-    for (n, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-        match serde_json::from_str::<Value>(line) {
-            Ok(v) if key(&v).is_some() => rows.push(v),
+    for (n, line) in bytes.split(|&b| b == b'\n').enumerate().filter(|(_, l)| !l.trim_ascii().is_empty()) {
+        match std::str::from_utf8(line).ok().and_then(|l| serde_json::from_str::<Value>(l).ok()) {
+            Some(v) if key(&v).is_some() => rows.push(v),
             _ => eprintln!("warning: {}:{}: skipping a line that is not a run row", path.display(), n + 1),
         }
     }
@@ -104,6 +105,15 @@ mod tests {
         let e = merge(&[&a, &c]).unwrap_err();
         assert!(e.contains("different settings (maxstep: \"0..8\" and \"1\")"), "{e}");
         std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn a_line_cut_inside_a_character_is_skipped_not_the_file() {
+        let f = std::env::temp_dir().join(format!("causeway-cut-{}.jsonl", std::process::id()));
+        let row = json!({"scene":"s","mode":"none","target":1,"run":0,"status":"feasible"});
+        std::fs::write(&f, [format!("{row}\n").as_bytes(), b"{\"scene\":\"caf\xc3"].concat()).unwrap();
+        assert_eq!(read(&f).unwrap(), vec![row]);
+        std::fs::remove_file(&f).ok();
     }
 
     #[test]
