@@ -118,10 +118,15 @@ impl ReadError {
     }
 }
 
-/// A file's text. `read_to_string` would say only "stream did not contain valid UTF-8", not
-/// where, and a Latin-1 comment in an old CCalc file is a likely cause worth pointing at.
+/// A file's text, without a leading byte-order mark (editors do not show it, so with it the
+/// columns of line 1 were 3 too many, and clingo rejects it). `read_to_string` would say only
+/// "stream did not contain valid UTF-8", not where, and a Latin-1 comment in an old CCalc file
+/// is a likely cause worth pointing at.
 pub fn read_text(path: &Path) -> Result<String, ReadError> {
-    let bytes = std::fs::read(path).map_err(ReadError::Io)?;
+    let mut bytes = std::fs::read(path).map_err(ReadError::Io)?;
+    if bytes.starts_with("\u{feff}".as_bytes()) {
+        bytes.drain(..3);
+    }
     String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let byte = e.as_bytes()[at];

@@ -416,3 +416,14 @@ fn the_clingo_application_refuses_a_directory_for_a_program() {
     assert_eq!(code, 1, "{out}{err}");
     assert!(err.contains("tests is a directory") && !out.contains("SATISFIABLE"), "{out}{err}");
 }
+
+#[test]
+fn a_hand_written_encoding_with_a_byte_order_mark_is_read() {
+    // clingo rejects the mark ("lexer error, unexpected"), and editors on Windows write it.
+    let file = std::env::temp_dir().join(format!("causeway-bom-{}.lp", std::process::id()));
+    std::fs::write(&file, ["\u{feff}".as_bytes(), &std::fs::read("encodings/blocks.lp").unwrap()].concat()).unwrap();
+    let (code, out, err) = causeway(&["compare", "encodings/blocks.cp", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("EQUIVALENT"), "{out}");
+    std::fs::remove_file(&file).unwrap();
+}
