@@ -210,6 +210,9 @@ pub enum SolveError {
     Program(String),
     /// An oracle failed to answer a question.
     Oracle(String),
+    /// clingo ran out of memory (`bad_alloc`): the ground program does not fit, a limit like a
+    /// timeout, not a failure of causeway's.
+    Memory,
 }
 
 impl std::fmt::Display for SolveError {
@@ -219,6 +222,7 @@ impl std::fmt::Display for SolveError {
             SolveError::Options(m) => write!(f, "bad solver options: {m}"),
             SolveError::Program(m) => write!(f, "clingo could not read the program: {m}"),
             SolveError::Oracle(m) => write!(f, "oracle: {m}"),
+            SolveError::Memory => write!(f, "out of memory: clingo could not allocate while grounding or solving; the ground program does not fit this machine's memory or its limit (ulimit -v)"),
         }
     }
 }
@@ -298,7 +302,10 @@ fn relocate(message: &str, origins: &[crate::cplus::translate::Origin]) -> Strin
 
 impl From<ClingoError> for SolveError {
     fn from(e: ClingoError) -> Self {
-        SolveError::Clingo(e.to_string())
+        match e {
+            ClingoError::InternalError { code: clingo::ErrorCode::BadAlloc, .. } => SolveError::Memory,
+            e => SolveError::Clingo(e.to_string()),
+        }
     }
 }
 

@@ -427,3 +427,22 @@ fn a_hand_written_encoding_with_a_byte_order_mark_is_read() {
     assert!(out.contains("EQUIVALENT"), "{out}");
     std::fs::remove_file(&file).unwrap();
 }
+
+#[test]
+fn running_out_of_memory_ends_like_a_time_limit_not_an_internal_error() {
+    // 10^8 fluents: clingo's grounding throws bad_alloc under a 600 MB address-space limit.
+    let file = std::env::temp_dir().join(format!("causeway-memory-{}.cp", std::process::id()));
+    let domain = ":- sorts s.\n:- objects 1..100 :: s.\n:- constants c(s,s,s,s) :: inertialFluent(s); x :: exogenousAction.\n:- query maxstep :: 0; 0: c(1,1,1,1)=1.\n";
+    std::fs::write(&file, domain).unwrap();
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -v 600000; exec '{}' solve '{}' --format json", env!("CARGO_BIN_EXE_causeway"), file.display()))
+        .output()
+        .unwrap();
+    let (stdout, err) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("one JSON object");
+    assert_eq!(v["result"], "UNKNOWN");
+    assert!(err.contains("out of memory") && !err.contains("internal error"), "{err}");
+    std::fs::remove_file(&file).unwrap();
+}

@@ -225,6 +225,15 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     };
     let mut answer = match searched {
         Ok(a) => a,
+        // A limit, as a timeout: the UNKNOWN answer with the lengths refuted (so JSON is still
+        // one object), then why.
+        Err(SolveError::Memory) => {
+            super::ending::now(EXIT_TIMEOUT.into(), || {
+                print_unanswered(start, args.format, &progress, "out of memory");
+                eprintln!("causeway: {}", SolveError::Memory);
+            });
+            return ExitCode::from(EXIT_TIMEOUT);
+        }
         Err(e) => {
             let code = exit_code(&e);
             eprintln!("causeway: {}{e}", if code == EXIT_INTERNAL { "internal error: " } else { "" });
@@ -244,7 +253,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
             }
             say!("{v}");
         }
-        Format::Text => print_text(&query.label, &answer, args.stats, signal != 0),
+        Format::Text => print_text(&query.label, &answer, args.stats, if signal != 0 { "interrupted" } else { "timed out" }),
     }
     if answer.timed_out && answer.outcome == Outcome::Satisfiable {
         let why = if signal != 0 { "the interrupt" } else { "the time limit" };
@@ -270,11 +279,13 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     }
 }
 
-/// Bad solver options are a usage error, an unreadable ASP block bad input, the rest internal.
+/// Bad solver options are a usage error, an unreadable ASP block bad input, running out of
+/// memory a limit as the time limit is, the rest internal.
 pub fn exit_code(e: &SolveError) -> u8 {
     match e {
         SolveError::Options(_) => super::EXIT_USAGE,
         SolveError::Program(_) => EXIT_INPUT,
+        SolveError::Memory => EXIT_TIMEOUT,
         SolveError::Clingo(_) | SolveError::Oracle(_) => EXIT_INTERNAL,
     }
 }
@@ -353,7 +364,7 @@ fn on_signal(progress: Arc<Progress>, start: Instant, format: Format) {
         SIGNAL.store(sig, Ordering::SeqCst);
         progress.request_stop();
         std::thread::sleep(Duration::from_secs(1));
-        super::ending::now(128 + sig, || print_unanswered(start, format, &progress, true));
+        super::ending::now(128 + sig, || print_unanswered(start, format, &progress, "interrupted"));
     });
 }
 
@@ -361,11 +372,11 @@ fn on_signal(progress: Arc<Progress>, start: Instant, format: Format) {
 /// its time limit, print the UNKNOWN answer and end the process with the timeout code.
 fn watchdog(limit: Duration, start: Instant, format: Format, progress: Arc<Progress>) {
     let grace = Duration::from_millis(500).max(limit / 10);
-    super::ending::at(start + limit + grace, EXIT_TIMEOUT.into(), move || print_unanswered(start, format, &progress, false));
+    super::ending::at(start + limit + grace, EXIT_TIMEOUT.into(), move || print_unanswered(start, format, &progress, "timed out"));
 }
 
 /// The UNKNOWN answer with the lengths already refuted, for a run ended before its search returned.
-fn print_unanswered(start: Instant, format: Format, progress: &Progress, interrupted: bool) {
+fn print_unanswered(start: Instant, format: Format, progress: &Progress, ended: &str) {
     let label = LABEL.lock().map(|l| l.clone()).unwrap_or_default();
     let answer = Answer {
         outcome: Outcome::Unknown,
@@ -382,7 +393,7 @@ fn print_unanswered(start: Instant, format: Format, progress: &Progress, interru
     };
     match format {
         Format::Json => say!("{}", answer_json(&label, &answer)),
-        Format::Text => print_text(&label, &answer, false, interrupted),
+        Format::Text => print_text(&label, &answer, false, ended),
     }
 }
 
@@ -403,7 +414,8 @@ pub fn answer_json(label: &str, a: &Answer) -> serde_json::Value {
     })
 }
 
-fn print_text(label: &str, a: &Answer, stats: bool, interrupted: bool) {
+/// `ended` says, for an UNKNOWN answer, what ended the search: `timed out`, `interrupted`, …
+fn print_text(label: &str, a: &Answer, stats: bool, ended: &str) {
     let Ok(mut listed) = LISTED.lock() else { return };
     listed.header(label);
     let failed: Vec<u32> = match a.maxstep {
@@ -427,8 +439,7 @@ fn print_text(label: &str, a: &Answer, stats: bool, interrupted: bool) {
     match outcome {
         Outcome::Satisfiable => say!("SATISFIABLE  Models: {count}  Maxstep: {}", maxstep.unwrap_or(0)),
         Outcome::Unsatisfiable => say!("UNSATISFIABLE"),
-        Outcome::Unknown if interrupted => say!("UNKNOWN (interrupted)"),
-        Outcome::Unknown => say!("UNKNOWN (timed out)"),
+        Outcome::Unknown => say!("UNKNOWN ({ended})"),
     }
     if stats {
         let s = &a.stats;
