@@ -112,6 +112,9 @@ fn timeout_during_enumeration_keeps_the_models_found() {
 fn clingo_rejecting_options_or_an_encoding_is_the_users_error_not_an_internal_one() {
     let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--bogus"]);
     assert_eq!(code, 2, "a usage error: {err}");
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "-t 2 garbage"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("`garbage` is no option") && !err.contains("Positional Option") && !err.contains("InternalError"), "{err}");
     let (code, _, err) = causeway(&["solve", "encodings/blocks.cp", "--solver-args", "--models=3"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("`--models K`"), "{err}");
@@ -391,4 +394,72 @@ fn translation_carries_the_lua_blocks_for_clingo() {
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("% Lua block from tests/cplus/lua.cp:18\n#script (lua)\n"), "{out}");
     assert!(out.contains("C = @around(C1)"), "{out}");
+}
+
+#[test]
+fn a_file_that_is_not_utf8_is_an_error_at_its_first_bad_byte() {
+    let dir = std::env::temp_dir().join(format!("causeway-latin1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lp, scene) = (dir.join("latin1.lp"), dir.join("latin1.toml"));
+    std::fs::write(&lp, b"#program base.\n% caf\xe9\n").unwrap();
+    std::fs::write(&scene, b"# caf\xe9\n").unwrap();
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", lp.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("latin1.lp:2:6: the file is not UTF-8 text (byte 0xE9 here)"), "{err}");
+    let (code, _, err) = causeway(&["perceive", scene.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("latin1.toml: line 1, column 6: the file is not UTF-8 text (byte 0xE9 here)"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_missing_query_is_named_as_such_by_every_command() {
+    let file = std::env::temp_dir().join(format!("causeway-no-query-{}.cp", std::process::id()));
+    std::fs::write(&file, ":- sorts s.\n").unwrap();
+    let f = file.to_str().unwrap();
+    let (code, _, err) = causeway(&["compare", f, f]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("the description has no query"), "{err}");
+    let (code, _, err) = causeway(&["solve", f, "--query", "3"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("no query with label 3; the description has no query"), "{err}");
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn the_clingo_application_refuses_a_directory_for_a_program() {
+    // clingo itself reads it as an empty program and answers SATISFIABLE.
+    let (code, out, err) = causeway(&["clingo", "tests"]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(err.contains("tests is a directory") && !out.contains("SATISFIABLE"), "{out}{err}");
+}
+
+#[test]
+fn a_hand_written_encoding_with_a_byte_order_mark_is_read() {
+    // clingo rejects the mark ("lexer error, unexpected"), and editors on Windows write it.
+    let file = std::env::temp_dir().join(format!("causeway-bom-{}.lp", std::process::id()));
+    std::fs::write(&file, ["\u{feff}".as_bytes(), &std::fs::read("encodings/blocks.lp").unwrap()].concat()).unwrap();
+    let (code, out, err) = causeway(&["compare", "encodings/blocks.cp", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("EQUIVALENT"), "{out}");
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn running_out_of_memory_ends_like_a_time_limit_not_an_internal_error() {
+    // 10^8 fluents: clingo's grounding throws bad_alloc under a 600 MB address-space limit.
+    let file = std::env::temp_dir().join(format!("causeway-memory-{}.cp", std::process::id()));
+    let domain = ":- sorts s.\n:- objects 1..100 :: s.\n:- constants c(s,s,s,s) :: inertialFluent(s); x :: exogenousAction.\n:- query maxstep :: 0; 0: c(1,1,1,1)=1.\n";
+    std::fs::write(&file, domain).unwrap();
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -v 600000; exec '{}' solve '{}' --format json", env!("CARGO_BIN_EXE_causeway"), file.display()))
+        .output()
+        .unwrap();
+    let (stdout, err) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("one JSON object");
+    assert_eq!(v["result"], "UNKNOWN");
+    assert!(err.contains("out of memory") && !err.contains("internal error"), "{err}");
+    std::fs::remove_file(&file).unwrap();
 }

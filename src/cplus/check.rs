@@ -102,7 +102,8 @@ impl<'a> Checker<'a> {
 
     fn int(&mut self, e: &Expr) -> Option<i64> {
         let max_additive = self.desc.max_additive;
-        let v = ground_int(e, &|n| (n == "maxAdditive").then_some(max_additive).flatten());
+        let names = |n: &str| (n == "maxAdditive").then_some(max_additive).flatten();
+        let v = ground_int(e, &names);
         if let Some(msg) = v.and_then(super::eval::out_of_range) {
             self.diags.error(e.span, msg);
             return None;
@@ -127,7 +128,10 @@ impl<'a> Checker<'a> {
                             format!("define it as a macro (`:- macros {n} -> …`) before this point, or include this file from one that does")
                         }),
                 ),
-                None => self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros"),
+                None => match super::eval::evaluate(e, &names) {
+                    Err(u) => self.diags.error(u.span, u.why),
+                    Ok(_) => self.diags.error(e.span, "expected an integer: a ground arithmetic expression over numbers and macros"),
+                },
             }
         }
         v
@@ -232,6 +236,18 @@ impl<'a> Checker<'a> {
                     }
                 }
                 ObjectItem::Name(sig) if sig.args.is_empty() => {
+                    // Names a formula reads otherwise: the object would be accepted and never
+                    // meant (`c=maxstep` is the length), or listed as a Boolean (`c=false`).
+                    let meaning = match sig.name.as_str() {
+                        "maxstep" => Some("the query's length"),
+                        "none" => Some("the value of a `+none` constant that has none"),
+                        "true" | "false" if s != self.sort_ids["boolean"] => Some("a truth value, of sort boolean"),
+                        _ => None,
+                    };
+                    if let Some(meaning) = meaning {
+                        self.diags.error(sig.span, format!("`{}` cannot name an object: it is {meaning}", sig.name));
+                        continue;
+                    }
                     self.objects.insert(sig.name.clone());
                     members.push(Value::Id(sig.name.clone()));
                 }
