@@ -5,6 +5,7 @@
 //! Every law is reduced to the primitive `caused H if G after A` here, so the translator knows
 //! one law shape only. Problems are collected, not thrown, so one run reports many.
 
+use super::bounds;
 use super::desc::*;
 use super::eval::ground_int;
 use super::load::Loaded;
@@ -683,6 +684,11 @@ impl<'a> Checker<'a> {
             }
         }
         let vars: Vec<(String, Domain)> = sc.free.into_iter().collect();
+        let conditions: Vec<&Formula> = sc.conditions.iter().collect();
+        if let Some(v) = bodies.iter().find_map(|b| bounds::overflow(&self.desc, &vars, Some(b), &conditions)) {
+            self.too_large(law.span, v);
+            return;
+        }
         for body in bodies {
             self.desc.laws.push(CheckedLaw { span: law.span, body, vars: vars.clone(), condition: sc.conditions.clone() });
         }
@@ -908,7 +914,12 @@ impl<'a> Checker<'a> {
                                 x => assume(x),
                             };
                         }
-                        formulas.push(QueryItem { formula: f, vars: sc.free.into_iter().collect(), span: e.span });
+                        let vars: Vec<(String, Domain)> = sc.free.into_iter().collect();
+                        if let Some(v) = bounds::overflow(&self.desc, &vars, None, &[&f]) {
+                            self.too_large(e.span, v);
+                            continue;
+                        }
+                        formulas.push(QueryItem { formula: f, vars, span: e.span });
                     }
                 }
             }
@@ -1067,6 +1078,13 @@ impl<'a> Checker<'a> {
                 None
             }
         }
+    }
+
+    fn too_large(&mut self, span: Span, value: i128) {
+        self.diags.push(
+            Diagnostic::error(span, format!("arithmetic here can reach {value}, beyond the 32-bit integers clingo computes with (±{}): it would wrap around and give wrong answers", bounds::LIMIT))
+                .with_help("narrow the sorts of the variables and constants in it, or scale the numbers down"),
+        );
     }
 
     fn undeclared(&mut self, span: Span, name: &str, arity: usize, in_where: bool) {

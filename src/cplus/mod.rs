@@ -4,6 +4,7 @@
 //! macros); `check` resolves names and sorts into a [`check::Description`]; `translate` turns
 //! that into an ASP program for the solver.
 
+mod bounds;
 pub mod check;
 pub mod desc;
 pub mod eval;
