@@ -463,3 +463,10 @@ fn running_out_of_memory_ends_like_a_time_limit_not_an_internal_error() {
     assert!(err.contains("out of memory") && !err.contains("internal error"), "{err}");
     std::fs::remove_file(&file).unwrap();
 }
+
+#[test]
+fn an_asp_file_given_to_solve_is_named_as_asp() {
+    let (code, _, err) = causeway(&["solve", "encodings/blocks.lp"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("this is read as C+; a hand-written ASP encoding (.lp) runs with `causeway compare`"), "{err}");
+}

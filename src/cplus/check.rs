@@ -148,7 +148,17 @@ impl<'a> Checker<'a> {
         for s in statements {
             match &s.node {
                 Statement::Sorts { names, edges: e } => {
-                    for (n, _) in names {
+                    for (n, span) in names {
+                        // The built-in sorts keep their meaning: objects or subsorts declared
+                        // for them would be ignored without a word.
+                        if self.sort_ids.contains_key(n) && matches!(n.as_str(), "step" | "astep" | "boolean") {
+                            self.diags.error(*span, format!("`{n}` is a built-in sort ({}); declare a sort of another name", match n.as_str() {
+                                "step" => "the time steps 0..maxstep",
+                                "astep" => "the time steps of actions, 0..maxstep-1",
+                                _ => "true and false",
+                            }));
+                            continue;
+                        }
                         self.add_sort(n);
                     }
                     edges.extend(e.iter().cloned());

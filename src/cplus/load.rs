@@ -74,7 +74,14 @@ impl Loader<'_> {
             }
         };
         let id = self.sources.add(path, path.display().to_string(), text.clone());
+        let before = self.diags.list.len();
         let statements = parse_file(id, &text, self.diags);
+        // A hand-written ASP encoding given where a C+ description is read.
+        if path.extension().is_some_and(|e| e == "lp")
+            && let Some(first) = self.diags.list[before..].iter_mut().find(|d| d.severity == crate::diag::Severity::Error && d.help.is_none())
+        {
+            first.help = Some("this is read as C+; a hand-written ASP encoding (.lp) runs with `causeway compare` or `causeway clingo`".into());
+        }
         self.stack.push(canonical.clone());
         self.seen.push(canonical);
         for s in statements {
