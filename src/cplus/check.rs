@@ -755,6 +755,10 @@ impl<'a> Checker<'a> {
                         cond: Formula::True,
                         prior: Some(and(atom, and(cond, prior.unwrap_or(Formula::True)))),
                     }],
+                    _ if self.mentions_action(&cond) => {
+                        self.diags.error(law.span, "the `if` part of a `rigid` law cannot mention actions: it is about the states the value stays the same in");
+                        return None;
+                    }
                     _ => vec![LawBody::Causal {
                         head: Head::False,
                         cond: and(Formula::Not(Box::new(atom.clone())), cond),
@@ -960,6 +964,12 @@ impl<'a> Checker<'a> {
                 .with_help("the last actions of a history are at `maxstep-1:`"),
         );
         None
+    }
+
+    fn mentions_action(&self, f: &Formula) -> bool {
+        let mut found = false;
+        visit_atoms(f, &mut |c| found |= self.desc.constants[c].is_action());
+        found
     }
 
     fn mentions_time_dependent(&self, f: &Formula) -> bool {
