@@ -5,8 +5,8 @@
 //!
 //! Arguments arrive as Lua integers and strings (an object's name; `f(a,1)` for a constructed
 //! object). A function may return an integer, a Boolean (1 or 0, so `@f(X) = 1` tests it), an
-//! object name, `nil` (no value: the law has no instance for these arguments), or a sequence
-//! of these (one instance per element). Nothing here knows clingo: values are [`Value`]s.
+//! object name (`f(a,1)` for a constructed one, as arguments come), `nil` (no value: the law
+//! has no instance for these arguments), or a sequence of these (one instance per element). Nothing here knows clingo: values are [`Value`]s.
 
 use crate::oracle::Value;
 use mlua::{Lua, Table, Value as LuaValue};
@@ -98,18 +98,41 @@ fn from_lua(v: LuaValue) -> Result<Option<Value>, String> {
         LuaValue::Boolean(b) => Value::Int(i64::from(b)),
         LuaValue::String(s) => {
             let s = s.to_str().map_err(|e| e.to_string())?.to_string();
-            if !is_object_name(&s) {
-                return Err(format!("returned the string {s:?}, which is not an object name"));
+            match object(&s) {
+                Some((v @ (Value::Id(_) | Value::App(..)), "")) => v,
+                _ => return Err(format!("returned the string {s:?}, which is not an object name")),
             }
-            Value::Id(s)
         }
         other => return Err(format!("returned a {}, not an integer, a Boolean or an object name", other.type_name())),
     }))
 }
 
-fn is_object_name(s: &str) -> bool {
-    let mut cs = s.chars();
-    cs.next().is_some_and(|c| c.is_ascii_lowercase()) && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
+/// The object `s` begins with, written as arguments arrive (`a`, `f(a,-1)`), and the rest of `s`;
+/// a function must be able to return what it was given.
+fn object(s: &str) -> Option<(Value, &str)> {
+    let digits = s.strip_prefix('-').unwrap_or(s);
+    let n = digits.find(|c: char| !c.is_ascii_digit()).unwrap_or(digits.len());
+    if n > 0 {
+        let end = s.len() - digits.len() + n;
+        return Some((Value::Int(s[..end].parse().ok()?), &s[end..]));
+    }
+    if !s.starts_with(|c: char| c.is_ascii_lowercase()) {
+        return None;
+    }
+    let n = s.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).unwrap_or(s.len());
+    let (name, mut rest) = s.split_at(n);
+    let Some(r) = rest.strip_prefix('(') else { return Some((Value::Id(name.to_string()), rest)) };
+    rest = r;
+    let mut args = Vec::new();
+    loop {
+        let (arg, r) = object(rest)?;
+        args.push(arg);
+        match r.as_bytes().first() {
+            Some(b',') => rest = &r[1..],
+            Some(b')') => return Some((Value::App(name.to_string(), args), &r[1..])),
+            _ => return None,
+        }
+    }
 }
 
 /// Lua's message without mlua's wrapping and, for a runtime error, its traceback.
@@ -139,6 +162,17 @@ mod tests {
         assert_eq!(f.call("same", &[p("a"), p("a")]).unwrap(), [Value::Int(1)]);
         assert_eq!(f.call("same", &[p("a"), p("b")]).unwrap(), [Value::Int(0)]);
         assert_eq!(f.call("two", &[]).unwrap(), [Value::Int(1), Value::Id("p2".into())]);
+    }
+
+    #[test]
+    fn constructed_objects_come_back_as_they_went() {
+        let f = Functions::load(&[chunk("function id(x) return x end", 1)]).unwrap();
+        let o = Value::App("f".into(), vec![Value::App("g".into(), vec![Value::Id("a".into()), Value::Int(-2)]), Value::Int(7)]);
+        assert_eq!(f.call("id", std::slice::from_ref(&o)).unwrap(), [o]);
+        assert_eq!(object("f(a,-1)").unwrap().0, Value::App("f".into(), vec![Value::Id("a".into()), Value::Int(-1)]));
+        for bad in ["f(a", "f(a,1)x", "3", "f()", "F(a)"] {
+            assert!(!matches!(object(bad), Some((Value::Id(_) | Value::App(..), ""))), "{bad}");
+        }
     }
 
     #[test]
