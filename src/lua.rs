@@ -6,7 +6,8 @@
 //! Arguments arrive as Lua integers and strings (an object's name; `f(a,1)` for a constructed
 //! object). A function may return an integer, a Boolean (1 or 0, so `@f(X) = 1` tests it), an
 //! object name (`f(a,1)` for a constructed one, as arguments come), `nil` (no value: the law
-//! has no instance for these arguments), or a sequence of these (one instance per element). Nothing here knows clingo: values are [`Value`]s.
+//! has no instance for these arguments), or a sequence of these (one instance per element).
+//! `print` writes to stderr: stdout carries the answer (`--format json`, `causeway test`). Nothing here knows clingo: values are [`Value`]s.
 
 use crate::oracle::Value;
 use mlua::{Lua, Table, Value as LuaValue};
@@ -50,6 +51,11 @@ impl Functions {
         let meta = lua.create_table().map_err(|e| failed(0, e, ""))?;
         meta.set("__index", lua.globals()).map_err(|e| failed(0, e, ""))?;
         env.set_metatable(Some(meta)).map_err(|e| failed(0, e, ""))?;
+        // stdout carries the answer (`--format json`, `causeway test` reads it): Lua's output
+        // goes to stderr.
+        lua.load("print = function(...) local t = table.pack(...) for i = 1, t.n do t[i] = tostring(t[i]) end io.stderr:write(table.concat(t, '\\t', 1, t.n), '\\n') end io.output(io.stderr)")
+            .exec()
+            .map_err(|e| failed(0, e, ""))?;
         for (i, c) in chunks.iter().enumerate() {
             // Blank lines before the text make Lua's line numbers the file's.
             let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);

@@ -389,6 +389,16 @@ fn a_failing_lua_function_ends_the_run_with_its_message() {
 }
 
 #[test]
+fn what_lua_prints_goes_to_stderr_not_into_the_answer() {
+    let (code, out, err) = causeway(&["solve", "tests/data/lua_print.cp", "--format", "json"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.trim_start().starts_with('{'), "{out}");
+    assert!(err.contains("loaded") && err.contains("written") && err.contains("one\t1"), "{err}");
+    let (code, out, err) = causeway(&["test", "tests/data/lua_print.cp"]);
+    assert_eq!(code, 0, "{out}{err}");
+}
+
+#[test]
 fn translation_carries_the_lua_blocks_for_clingo() {
     let (code, out, err) = causeway(&["translate", "tests/cplus/lua.cp"]);
     assert_eq!(code, 0, "{err}");
