@@ -52,10 +52,14 @@ impl Functions {
         meta.set("__index", lua.globals()).map_err(|e| failed(0, e, ""))?;
         env.set_metatable(Some(meta)).map_err(|e| failed(0, e, ""))?;
         // stdout carries the answer (`--format json`, `causeway test` reads it): Lua's output
-        // goes to stderr.
-        lua.load("print = function(...) local t = table.pack(...) for i = 1, t.n do t[i] = tostring(t[i]) end io.stderr:write(table.concat(t, '\\t', 1, t.n), '\\n') end io.output(io.stderr)")
-            .exec()
-            .map_err(|e| failed(0, e, ""))?;
+        // goes to stderr. `os.exit` would end causeway at once, exit code 0 and no answer.
+        lua.load(
+            "print = function(...) local t = table.pack(...) for i = 1, t.n do t[i] = tostring(t[i]) end io.stderr:write(table.concat(t, '\\t', 1, t.n), '\\n') end \
+             io.output(io.stderr) \
+             os.exit = function() error('os.exit would end causeway without an answer', 2) end",
+        )
+        .exec()
+        .map_err(|e| failed(0, e, ""))?;
         for (i, c) in chunks.iter().enumerate() {
             // Blank lines before the text make Lua's line numbers the file's.
             let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);
@@ -189,5 +193,13 @@ mod tests {
         let e = f.call("bad", &[Value::Int(1)]).unwrap_err();
         assert!(e.starts_with("d.cp:5:"), "{e}");
         assert!(f.call("s", &[]).unwrap_err().contains("not an object name"));
+    }
+
+    #[test]
+    fn os_exit_is_an_error_not_the_end_of_causeway() {
+        let f = Functions::load(&[chunk("function quit(x)\n  os.exit(0)\nend", 3)]).unwrap();
+        assert_eq!(f.call("quit", &[Value::Int(1)]).unwrap_err(), "d.cp:4: os.exit would end causeway without an answer");
+        let e = Functions::load(&[chunk("os.exit(true)", 2)]).err().unwrap();
+        assert_eq!(e.line, Some(2), "{}", e.message);
     }
 }
