@@ -574,8 +574,8 @@ impl<'a> Checker<'a> {
             Err(e) => {
                 self.lua_functions = None;
                 let (text, span) = blocks[e.chunk];
-                let lo = e.line.map_or(0, |l| text.split_inclusive('\n').take(l - 1).map(str::len).sum::<usize>());
-                let line_end = text[lo..].find('\n').map_or(text.len(), |n| lo + n);
+                let lo = e.line.map_or(0, |l| lua_line_start(text, l));
+                let line_end = text[lo..].find(['\n', '\r']).map_or(text.len(), |n| lo + n);
                 let at = Span::new(span.file, span.lo as usize + lo, span.lo as usize + line_end);
                 // Lua's own `lua:LINE:` prefix; the diagnostic shows the place.
                 let message = e.line.and_then(|l| e.message.strip_prefix(&format!("lua:{l}: "))).unwrap_or(&e.message);
@@ -1588,4 +1588,21 @@ fn extremum(max: bool, a: Term, b: Term) -> Term {
     let gap = Term::Abs(Box::new(Term::Arith(BinOp::Sub, Box::new(a), Box::new(b))));
     let twice = Term::Arith(if max { BinOp::Add } else { BinOp::Sub }, Box::new(sum), Box::new(gap));
     Term::Arith(BinOp::Div, Box::new(twice), Box::new(Term::Int(2)))
+}
+
+/// Where line `l` (from 1) of `text` begins, counting line breaks as Lua does (`\n`, `\r`,
+/// `\r\n` or `\n\r` each one), so a file with CR line ends gets Lua's errors on their line.
+fn lua_line_start(text: &str, l: usize) -> usize {
+    let b = text.as_bytes();
+    let (mut i, mut line) = (0, 1);
+    while line < l && i < b.len() {
+        if matches!(b[i], b'\n' | b'\r') {
+            if b.get(i + 1).is_some_and(|&c| matches!(c, b'\n' | b'\r') && c != b[i]) {
+                i += 1;
+            }
+            line += 1;
+        }
+        i += 1;
+    }
+    i
 }

@@ -1,0 +1,1 @@
+% A Lua syntax error in a file with CR line ends (classic Mac): Lua counts a lone CR as a% line break, and the error is on the line of `end`, not at the end of the block.% expect-error: 8:1 Lua: unexpected symbol near 'end':- begin_lua.function f(x)  return x +end:- end_lua.:- sorts num.:- objects 0..2 :: num.
