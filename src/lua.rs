@@ -22,7 +22,8 @@ pub struct Chunk {
     pub line: usize,
 }
 
-/// A block Lua refuses: its file line and Lua's message.
+/// A block Lua refuses: where Lua's message points (a block and its file line; perhaps not the
+/// block that was running, as it may call a function of an earlier one) and the message.
 #[derive(Debug)]
 pub struct LoadError {
     pub chunk: usize,
@@ -42,15 +43,16 @@ impl Functions {
     /// visible): what they define there is what `@name` may call.
     pub fn load(chunks: &[Chunk]) -> Result<Functions, LoadError> {
         let lua = Lua::new();
-        let failed = |chunk, e: mlua::Error, file: &str| {
+        let failed = |running, e: mlua::Error| {
             let message = lua_message(&e);
-            let line = message.strip_prefix(&format!("{file}:")).and_then(|r| r.split(':').next()?.parse().ok());
+            let at = chunks.iter().enumerate().find_map(|(i, c)| Some((i, message.strip_prefix(c.file.as_str())?.strip_prefix(':')?.split(':').next()?.parse().ok()?)));
+            let (chunk, line) = at.map_or((running, None), |(i, l)| (i, Some(l)));
             LoadError { chunk, line, message }
         };
-        let env = lua.create_table().map_err(|e| failed(0, e, ""))?;
-        let meta = lua.create_table().map_err(|e| failed(0, e, ""))?;
-        meta.set("__index", lua.globals()).map_err(|e| failed(0, e, ""))?;
-        env.set_metatable(Some(meta)).map_err(|e| failed(0, e, ""))?;
+        let env = lua.create_table().map_err(|e| failed(0, e))?;
+        let meta = lua.create_table().map_err(|e| failed(0, e))?;
+        meta.set("__index", lua.globals()).map_err(|e| failed(0, e))?;
+        env.set_metatable(Some(meta)).map_err(|e| failed(0, e))?;
         // stdout carries the answer (`--format json`, `causeway test` reads it): Lua's output
         // goes to stderr. `os.exit` would end causeway at once, exit code 0 and no answer.
         lua.load(
@@ -59,11 +61,11 @@ impl Functions {
              os.exit = function() error('os.exit would end causeway without an answer', 2) end",
         )
         .exec()
-        .map_err(|e| failed(0, e, ""))?;
+        .map_err(|e| failed(0, e))?;
         for (i, c) in chunks.iter().enumerate() {
             // Blank lines before the text make Lua's line numbers the file's.
             let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);
-            lua.load(text).set_name(format!("={}", c.file)).set_environment(env.clone()).exec().map_err(|e| failed(i, e, &c.file))?;
+            lua.load(text).set_name(format!("={}", c.file)).set_environment(env.clone()).exec().map_err(|e| failed(i, e))?;
         }
         let mut names = BTreeSet::new();
         for pair in env.pairs::<LuaValue, LuaValue>() {
@@ -201,5 +203,12 @@ mod tests {
         assert_eq!(f.call("quit", &[Value::Int(1)]).unwrap_err(), "d.cp:4: os.exit would end causeway without an answer");
         let e = Functions::load(&[chunk("os.exit(true)", 2)]).err().unwrap();
         assert_eq!(e.line, Some(2), "{}", e.message);
+    }
+
+    #[test]
+    fn an_error_in_an_earlier_blocks_function_points_there() {
+        let b = |text: &str, file: &str| Chunk { text: text.into(), file: file.into(), line: 1 };
+        let e = Functions::load(&[b("\nfunction g() error('boom') end", "one"), b("local x = 1\ng()", "two")]).err().unwrap();
+        assert_eq!((e.chunk, e.line), (0, Some(2)), "{}", e.message);
     }
 }

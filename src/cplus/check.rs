@@ -568,7 +568,8 @@ impl<'a> Checker<'a> {
 
     /// Run the Lua blocks once, to learn their functions and report their errors where they are.
     fn lua_blocks(&mut self, blocks: &[(&str, Span)]) {
-        let chunks: Vec<lua::Chunk> = blocks.iter().map(|(text, _)| lua::Chunk { text: text.to_string(), file: "lua".into(), line: 1 }).collect();
+        // A name of its own for each block: an error may be in another block than the running one.
+        let chunks: Vec<lua::Chunk> = blocks.iter().enumerate().map(|(i, (text, _))| lua::Chunk { text: text.to_string(), file: format!("block{i}"), line: 1 }).collect();
         match lua::Functions::load(&chunks) {
             Ok(f) => self.lua_functions = Some(f.names().clone()),
             Err(e) => {
@@ -577,8 +578,8 @@ impl<'a> Checker<'a> {
                 let lo = e.line.map_or(0, |l| lua_line_start(text, l));
                 let line_end = text[lo..].find(['\n', '\r']).map_or(text.len(), |n| lo + n);
                 let at = Span::new(span.file, span.lo as usize + lo, span.lo as usize + line_end);
-                // Lua's own `lua:LINE:` prefix; the diagnostic shows the place.
-                let message = e.line.and_then(|l| e.message.strip_prefix(&format!("lua:{l}: "))).unwrap_or(&e.message);
+                // Lua's own `blockI:LINE:` prefix; the diagnostic shows the place.
+                let message = e.line.and_then(|l| e.message.strip_prefix(&format!("{}:{l}: ", chunks[e.chunk].file))).unwrap_or(&e.message);
                 self.diags.error(at, format!("Lua: {message}"));
             }
         }
