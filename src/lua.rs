@@ -5,8 +5,9 @@
 //!
 //! Arguments arrive as Lua integers and strings (an object's name; `f(a,1)` for a constructed
 //! object). A function may return an integer, a Boolean (1 or 0, so `@f(X) = 1` tests it), an
-//! object name, `nil` (no value: the law has no instance for these arguments), or a sequence
-//! of these (one instance per element). Nothing here knows clingo: values are [`Value`]s.
+//! object name (`f(a,1)` for a constructed one, as arguments come), `nil` (no value: the law
+//! has no instance for these arguments), or a sequence of these (one instance per element).
+//! `print` writes to stderr: stdout carries the answer (`--format json`, `causeway test`). Nothing here knows clingo: values are [`Value`]s.
 
 use crate::oracle::Value;
 use mlua::{Lua, Table, Value as LuaValue};
@@ -21,7 +22,8 @@ pub struct Chunk {
     pub line: usize,
 }
 
-/// A block Lua refuses: its file line and Lua's message.
+/// A block Lua refuses: where Lua's message points (a block and its file line; perhaps not the
+/// block that was running, as it may call a function of an earlier one) and the message.
 #[derive(Debug)]
 pub struct LoadError {
     pub chunk: usize,
@@ -41,19 +43,29 @@ impl Functions {
     /// visible): what they define there is what `@name` may call.
     pub fn load(chunks: &[Chunk]) -> Result<Functions, LoadError> {
         let lua = Lua::new();
-        let failed = |chunk, e: mlua::Error, file: &str| {
+        let failed = |running, e: mlua::Error| {
             let message = lua_message(&e);
-            let line = message.strip_prefix(&format!("{file}:")).and_then(|r| r.split(':').next()?.parse().ok());
+            let at = chunks.iter().enumerate().find_map(|(i, c)| Some((i, message.strip_prefix(c.file.as_str())?.strip_prefix(':')?.split(':').next()?.parse().ok()?)));
+            let (chunk, line) = at.map_or((running, None), |(i, l)| (i, Some(l)));
             LoadError { chunk, line, message }
         };
-        let env = lua.create_table().map_err(|e| failed(0, e, ""))?;
-        let meta = lua.create_table().map_err(|e| failed(0, e, ""))?;
-        meta.set("__index", lua.globals()).map_err(|e| failed(0, e, ""))?;
-        env.set_metatable(Some(meta)).map_err(|e| failed(0, e, ""))?;
+        let env = lua.create_table().map_err(|e| failed(0, e))?;
+        let meta = lua.create_table().map_err(|e| failed(0, e))?;
+        meta.set("__index", lua.globals()).map_err(|e| failed(0, e))?;
+        env.set_metatable(Some(meta)).map_err(|e| failed(0, e))?;
+        // stdout carries the answer (`--format json`, `causeway test` reads it): Lua's output
+        // goes to stderr. `os.exit` would end causeway at once, exit code 0 and no answer.
+        lua.load(
+            "print = function(...) local t = table.pack(...) for i = 1, t.n do t[i] = tostring(t[i]) end io.stderr:write(table.concat(t, '\\t', 1, t.n), '\\n') end \
+             io.output(io.stderr) \
+             os.exit = function() error('os.exit would end causeway without an answer', 2) end",
+        )
+        .exec()
+        .map_err(|e| failed(0, e))?;
         for (i, c) in chunks.iter().enumerate() {
             // Blank lines before the text make Lua's line numbers the file's.
             let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);
-            lua.load(text).set_name(format!("={}", c.file)).set_environment(env.clone()).exec().map_err(|e| failed(i, e, &c.file))?;
+            lua.load(text).set_name(format!("={}", c.file)).set_environment(env.clone()).exec().map_err(|e| failed(i, e))?;
         }
         let mut names = BTreeSet::new();
         for pair in env.pairs::<LuaValue, LuaValue>() {
@@ -98,18 +110,41 @@ fn from_lua(v: LuaValue) -> Result<Option<Value>, String> {
         LuaValue::Boolean(b) => Value::Int(i64::from(b)),
         LuaValue::String(s) => {
             let s = s.to_str().map_err(|e| e.to_string())?.to_string();
-            if !is_object_name(&s) {
-                return Err(format!("returned the string {s:?}, which is not an object name"));
+            match object(&s) {
+                Some((v @ (Value::Id(_) | Value::App(..)), "")) => v,
+                _ => return Err(format!("returned the string {s:?}, which is not an object name")),
             }
-            Value::Id(s)
         }
         other => return Err(format!("returned a {}, not an integer, a Boolean or an object name", other.type_name())),
     }))
 }
 
-fn is_object_name(s: &str) -> bool {
-    let mut cs = s.chars();
-    cs.next().is_some_and(|c| c.is_ascii_lowercase()) && cs.all(|c| c.is_ascii_alphanumeric() || c == '_')
+/// The object `s` begins with, written as arguments arrive (`a`, `f(a,-1)`), and the rest of `s`;
+/// a function must be able to return what it was given.
+fn object(s: &str) -> Option<(Value, &str)> {
+    let digits = s.strip_prefix('-').unwrap_or(s);
+    let n = digits.find(|c: char| !c.is_ascii_digit()).unwrap_or(digits.len());
+    if n > 0 {
+        let end = s.len() - digits.len() + n;
+        return Some((Value::Int(s[..end].parse().ok()?), &s[end..]));
+    }
+    if !s.starts_with(|c: char| c.is_ascii_lowercase()) {
+        return None;
+    }
+    let n = s.find(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).unwrap_or(s.len());
+    let (name, mut rest) = s.split_at(n);
+    let Some(r) = rest.strip_prefix('(') else { return Some((Value::Id(name.to_string()), rest)) };
+    rest = r;
+    let mut args = Vec::new();
+    loop {
+        let (arg, r) = object(rest)?;
+        args.push(arg);
+        match r.as_bytes().first() {
+            Some(b',') => rest = &r[1..],
+            Some(b')') => return Some((Value::App(name.to_string(), args), &r[1..])),
+            _ => return None,
+        }
+    }
 }
 
 /// Lua's message without mlua's wrapping and, for a runtime error, its traceback.
@@ -142,6 +177,17 @@ mod tests {
     }
 
     #[test]
+    fn constructed_objects_come_back_as_they_went() {
+        let f = Functions::load(&[chunk("function id(x) return x end", 1)]).unwrap();
+        let o = Value::App("f".into(), vec![Value::App("g".into(), vec![Value::Id("a".into()), Value::Int(-2)]), Value::Int(7)]);
+        assert_eq!(f.call("id", std::slice::from_ref(&o)).unwrap(), [o]);
+        assert_eq!(object("f(a,-1)").unwrap().0, Value::App("f".into(), vec![Value::Id("a".into()), Value::Int(-1)]));
+        for bad in ["f(a", "f(a,1)x", "3", "f()", "F(a)"] {
+            assert!(!matches!(object(bad), Some((Value::Id(_) | Value::App(..), ""))), "{bad}");
+        }
+    }
+
+    #[test]
     fn errors_name_the_file_line() {
         let e = Functions::load(&[chunk("\nfunction (", 10)]).err().unwrap();
         assert_eq!(e.line, Some(11), "{}", e.message);
@@ -149,5 +195,20 @@ mod tests {
         let e = f.call("bad", &[Value::Int(1)]).unwrap_err();
         assert!(e.starts_with("d.cp:5:"), "{e}");
         assert!(f.call("s", &[]).unwrap_err().contains("not an object name"));
+    }
+
+    #[test]
+    fn os_exit_is_an_error_not_the_end_of_causeway() {
+        let f = Functions::load(&[chunk("function quit(x)\n  os.exit(0)\nend", 3)]).unwrap();
+        assert_eq!(f.call("quit", &[Value::Int(1)]).unwrap_err(), "d.cp:4: os.exit would end causeway without an answer");
+        let e = Functions::load(&[chunk("os.exit(true)", 2)]).err().unwrap();
+        assert_eq!(e.line, Some(2), "{}", e.message);
+    }
+
+    #[test]
+    fn an_error_in_an_earlier_blocks_function_points_there() {
+        let b = |text: &str, file: &str| Chunk { text: text.into(), file: file.into(), line: 1 };
+        let e = Functions::load(&[b("\nfunction g() error('boom') end", "one"), b("local x = 1\ng()", "two")]).err().unwrap();
+        assert_eq!((e.chunk, e.line), (0, Some(2)), "{}", e.message);
     }
 }
