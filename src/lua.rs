@@ -88,7 +88,14 @@ impl Functions {
         let args = args.iter().map(|a| to_lua(&self.lua, a)).collect::<mlua::Result<Vec<_>>>().map_err(|e| lua_message(&e))?;
         let result: LuaValue = f.call(mlua::MultiValue::from_vec(args)).map_err(|e| lua_message(&e))?;
         match result {
-            LuaValue::Table(t) => t.sequence_values::<LuaValue>().map(|v| from_lua(v.map_err(|e| lua_message(&e))?)).filter_map(Result::transpose).collect(),
+            LuaValue::Table(t) => {
+                // Only a sequence is several values: a hole or a named key would be dropped.
+                let entries = t.pairs::<LuaValue, LuaValue>().count();
+                if entries != t.raw_len() {
+                    return Err(format!("returned a table of {entries} entries that is not a sequence 1..n (a hole, or a key that is not an index)"));
+                }
+                t.sequence_values::<LuaValue>().map(|v| from_lua(v.map_err(|e| lua_message(&e))?)).filter_map(Result::transpose).collect()
+            }
             v => Ok(from_lua(v)?.into_iter().collect()),
         }
     }
@@ -174,6 +181,11 @@ mod tests {
         assert_eq!(f.call("same", &[p("a"), p("a")]).unwrap(), [Value::Int(1)]);
         assert_eq!(f.call("same", &[p("a"), p("b")]).unwrap(), [Value::Int(0)]);
         assert_eq!(f.call("two", &[]).unwrap(), [Value::Int(1), Value::Id("p2".into())]);
+        let g = Functions::load(&[chunk("function holes() return {1, nil, 3} end\nfunction named() return {n = 1} end\nfunction none() return {} end", 1)]).unwrap();
+        for name in ["holes", "named"] {
+            assert!(g.call(name, &[]).unwrap_err().contains("not a sequence"), "{name}");
+        }
+        assert_eq!(g.call("none", &[]).unwrap(), []);
     }
 
     #[test]
