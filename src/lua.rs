@@ -7,7 +7,8 @@
 //! object). A function may return an integer, a Boolean (1 or 0, so `@f(X) = 1` tests it), an
 //! object name (`f(a,1)` for a constructed one, as arguments come), `nil` (no value: the law
 //! has no instance for these arguments), or a sequence of these (one instance per element).
-//! `print` writes to stderr: stdout carries the answer (`--format json`, `causeway test`). Nothing here knows clingo: values are [`Value`]s.
+//! `print` writes to stderr: stdout carries the answer (`--format json`, `causeway test`).
+//! Nothing here knows clingo: values are [`Value`]s.
 
 use crate::oracle::Value;
 use mlua::{Lua, Table, Value as LuaValue};

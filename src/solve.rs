@@ -368,11 +368,12 @@ struct Handler {
 }
 
 impl Handler {
-    /// The handler of a program's calls, and where a failed Lua call leaves its message.
-    fn new(oracle: Option<Rc<RefCell<OracleCalls>>>, program: &Program) -> Result<(Handler, Rc<RefCell<Option<String>>>), SolveError> {
+    /// The handler of a program's calls, and the horizon loop's view of them.
+    fn new(oracle: Option<Rc<RefCell<OracleCalls>>>, program: &Program) -> Result<(Handler, Calls), SolveError> {
         let lua = if program.lua.is_empty() { None } else { Some(crate::lua::Functions::load(&program.lua).map_err(|e| SolveError::Lua(e.message))?) };
         let lua_error = Rc::new(RefCell::new(None));
-        Ok((Handler { oracle, lua, lua_error: lua_error.clone(), seen: HashMap::new() }, lua_error))
+        let calls = Calls { oracle: oracle.clone(), lua_error: lua_error.clone() };
+        Ok((Handler { oracle, lua, lua_error, seen: HashMap::new() }, calls))
     }
 
     fn lua_call(&self, lua: &crate::lua::Functions, name: &str, arguments: &[Symbol]) -> Result<Vec<Symbol>, String> {
@@ -390,33 +391,31 @@ impl FunctionHandler for Handler {
         name: &str,
         arguments: &[Symbol],
     ) -> Result<Vec<Symbol>, ExternalError> {
-        if let Some(lua) = self.lua.as_ref().filter(|l| l.names().contains(name)) {
-            if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
-                return Ok(answer.clone());
+        let lua = self.lua.as_ref().filter(|l| l.names().contains(name));
+        if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
+            if let (None, Some(o)) = (lua, &self.oracle) {
+                o.borrow_mut().hits += 1;
             }
-            // No value, and the message kept for the report after this grounding: clingo would
-            // drop an Err's message (B6), and the crate prints its own.
-            let answer = match self.lua_call(lua, name, arguments) {
+            return Ok(answer.clone());
+        }
+        // A failed call gives no value, and its message is kept for the report after this
+        // grounding (in the oracle's state, or `lua_error`): clingo would drop an Err's
+        // message (B6), and the crate prints its own.
+        let answer = if let Some(lua) = lua {
+            match self.lua_call(lua, name, arguments) {
                 Ok(a) => a,
                 Err(e) => {
                     self.lua_error.borrow_mut().get_or_insert(e);
                     return Ok(vec![]);
                 }
-            };
-            self.seen.entry(name.to_string()).or_default().insert(arguments.to_vec(), answer.clone());
-            return Ok(answer);
-        }
-        // Errors are kept in the oracle state: clingo drops the message of an Err (B6).
-        let Some(o) = &self.oracle else { return Ok(vec![]) };
-        if let Some(answer) = self.seen.get(name).and_then(|m| m.get(arguments)) {
-            o.borrow_mut().hits += 1;
-            return Ok(answer.clone());
-        }
-        let args: Option<Vec<Value>> = arguments.iter().map(|s| to_value(*s)).collect();
-        let Some(args) = args else { return Ok(vec![]) };
-        let answer = match o.borrow_mut().ask(name, args) {
-            Some(v) => vec![Symbol::create_number(v as i32)],
-            None => return Ok(vec![]),
+            }
+        } else {
+            let Some(o) = &self.oracle else { return Ok(vec![]) };
+            let Some(args) = arguments.iter().map(|s| to_value(*s)).collect::<Option<Vec<_>>>() else { return Ok(vec![]) };
+            match o.borrow_mut().ask(name, args) {
+                Some(v) => vec![Symbol::create_number(v as i32)],
+                None => return Ok(vec![]),
+            }
         };
         self.seen.entry(name.to_string()).or_default().insert(arguments.to_vec(), answer.clone());
         Ok(answer)
@@ -644,8 +643,7 @@ fn search_program(
         return Err(SolveError::Options(format!("`{a}`: consequences are not histories; causeway enumerates models (--enum-mode=auto, bt, record or domRec)")));
     }
     args.extend(opts.solver_args.iter().cloned());
-    let (functions, lua_error) = Handler::new(oracle.clone(), program)?;
-    let calls = Calls { oracle, lua_error };
+    let (functions, calls) = Handler::new(oracle, program)?;
     let decoder = Decoder::new(desc);
     match watcher {
         None => {
@@ -1331,12 +1329,11 @@ impl Decoder {
 pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveError> {
     let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let obs = Rc::new(RefCell::new(Observed::default()));
-    let (functions, lua_error) = Handler::new(None, program)?;
+    let (functions, calls) = Handler::new(None, program)?;
     let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
     let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
     add_parts(&mut ctl, program)?;
-    let calls = Calls { oracle: None, lua_error };
     ctl.ground(&[Part::new("base", vec![])?])?;
     for t in 1..=horizon {
         ctl.ground(&[Part::new("step", vec![Symbol::create_number(t as i32)])?])?;

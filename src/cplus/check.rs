@@ -144,7 +144,6 @@ impl<'a> Checker<'a> {
         let mut edges = Vec::new();
         let mut objects = Vec::new();
         let mut constants = Vec::new();
-        let mut lua = Vec::new();
         for s in statements {
             match &s.node {
                 Statement::Sorts { names, edges: e } => {
@@ -181,12 +180,12 @@ impl<'a> Checker<'a> {
                         }
                     }
                 }
-                Statement::Asp { language, text, text_span } if language == "lua" => lua.push((text.as_str(), *text_span)),
+                Statement::Asp { language, text, text_span } if language == "lua" => self.desc.lua.push(AspBlock { text: text.clone(), span: *text_span }),
                 Statement::Asp { text, .. } => self.asp_predicates.extend(defined_predicates(text)),
                 _ => {}
             }
         }
-        self.lua_blocks(&lua);
+        self.lua_blocks();
         self.sort_members(&edges, &objects);
         for (sigs, kind) in &constants {
             for sig in sigs {
@@ -567,14 +566,15 @@ impl<'a> Checker<'a> {
     }
 
     /// Run the Lua blocks once, to learn their functions and report their errors where they are.
-    fn lua_blocks(&mut self, blocks: &[(&str, Span)]) {
+    fn lua_blocks(&mut self) {
+        let blocks = &self.desc.lua;
         // A name of its own for each block: an error may be in another block than the running one.
-        let chunks: Vec<lua::Chunk> = blocks.iter().enumerate().map(|(i, (text, _))| lua::Chunk { text: text.to_string(), file: format!("block{i}"), line: 1 }).collect();
+        let chunks: Vec<lua::Chunk> = blocks.iter().enumerate().map(|(i, b)| lua::Chunk { text: b.text.clone(), file: format!("block{i}"), line: 1 }).collect();
         match lua::Functions::load(&chunks) {
             Ok(f) => self.lua_functions = Some(f.names().clone()),
             Err(e) => {
                 self.lua_functions = None;
-                let (text, span) = blocks[e.chunk];
+                let (text, span) = (blocks[e.chunk].text.as_str(), blocks[e.chunk].span);
                 let lo = e.line.map_or(0, |l| lua_line_start(text, l));
                 let line_end = text[lo..].find(['\n', '\r']).map_or(text.len(), |n| lo + n);
                 let at = Span::new(span.file, span.lo as usize + lo, span.lo as usize + line_end);
@@ -587,8 +587,7 @@ impl<'a> Checker<'a> {
 
     fn asp(&mut self, language: &str, text: &str, span: Span) {
         if language == "lua" {
-            self.desc.lua.push(AspBlock { text: text.to_string(), span });
-            return;
+            return; // kept with the declarations, whose `@name` calls they define
         }
         if language != "asp" {
             self.diags.warning(span, format!("`begin_{language}` blocks are not supported; dropped"));
