@@ -42,8 +42,10 @@ pub struct Progress {
     /// The lengths shown to have no model, and the one being worked on.
     lengths: std::sync::Mutex<(Vec<u32>, Option<u32>)>,
     /// Told of each length shown to have no model, as soon as it is (a listing that streams).
-    on_refuted: std::sync::Mutex<Option<Box<dyn FnMut(u32) + Send>>>,
+    on_refuted: std::sync::Mutex<Option<OnRefuted>>,
 }
+
+type OnRefuted = Box<dyn FnMut(u32) + Send>;
 
 impl std::fmt::Debug for Progress {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
