@@ -1,9 +1,11 @@
 //! How large the integer arithmetic of a law or query item can get, over its variables' and
 //! constants' sorts. clingo computes with 32-bit integers and wraps without a word (`N*N` with
 //! N = 100000 is 1410065408 to it), so arithmetic that can leave that range would give wrong
-//! answers silently; the checker reports it instead.
+//! answers silently; the checker reports it instead. Division and `mod` by zero are undefined
+//! to clingo, which drops the rule instance: the law silently does not apply there, so the
+//! checker says where a divisor can be zero.
 
-use super::desc::{Description, Domain, Formula, Head, LawBody, Term};
+use super::desc::{Cmp, Description, Domain, Formula, Head, LawBody, Term};
 use super::syntax::BinOp;
 use crate::oracle::Value;
 use std::collections::HashMap;
@@ -11,10 +13,34 @@ use std::collections::HashMap;
 /// The largest magnitude clingo's integers hold.
 pub const LIMIT: i128 = i32::MAX as i128;
 
-/// The first value beyond [`LIMIT`] that some arithmetic of the formulas (and law body) can
-/// take, if any.
-pub fn overflow(desc: &Description, vars: &[(String, Domain)], body: Option<&LawBody>, formulas: &[&Formula]) -> Option<i128> {
-    let mut b = Bounds { desc, vars: vars.iter().cloned().collect(), beyond: None };
+/// Most assignments of a divisor's variables tried in search of a zero; beyond it no claim is made.
+const WITNESS_SEARCH: usize = 100_000;
+
+/// What the arithmetic of the formulas (and law body) can do over the sorts.
+#[derive(Debug, Default, PartialEq, Eq)]
+pub struct Findings {
+    /// The first value beyond [`LIMIT`] that some arithmetic can take.
+    pub beyond: Option<i128>,
+    /// A divisor that is zero for some values of what it mentions: those values (`N = 0`).
+    pub zero_divisor: Option<String>,
+}
+
+impl Findings {
+    /// The first of each finding, `self`'s before `other`'s.
+    pub fn or(self, other: Findings) -> Findings {
+        Findings { beyond: self.beyond.or(other.beyond), zero_divisor: self.zero_divisor.or(other.zero_divisor) }
+    }
+}
+
+pub fn arithmetic<'a>(desc: &'a Description, vars: &[(String, Domain)], body: Option<&'a LawBody>, formulas: &[&'a Formula]) -> Findings {
+    let mut guards = Vec::new();
+    let conditions = body.map(|b| match b {
+        LawBody::Causal { cond, .. } | LawBody::Increment { cond, .. } => cond,
+    });
+    for f in formulas.iter().copied().chain(conditions) {
+        comparisons(f, &mut guards);
+    }
+    let mut b = Bounds { desc, vars: vars.iter().cloned().collect(), guards, found: Findings::default() };
     if let Some(body) = body {
         match body {
             LawBody::Causal { head, cond, prior } => {
@@ -33,13 +59,24 @@ pub fn overflow(desc: &Description, vars: &[(String, Domain)], body: Option<&Law
         }
     }
     formulas.iter().for_each(|f| b.formula(f));
-    b.beyond
+    b.found
+}
+
+/// The comparisons a formula's truth needs (its conjuncts'): they can exclude a divisor's zero
+/// (`N \= 0 & M = 6 // N`).
+fn comparisons<'a>(f: &'a Formula, out: &mut Vec<&'a Formula>) {
+    match f {
+        Formula::Cmp(..) => out.push(f),
+        Formula::And(xs) => xs.iter().for_each(|x| comparisons(x, out)),
+        _ => {}
+    }
 }
 
 struct Bounds<'a> {
     desc: &'a Description,
     vars: HashMap<String, Domain>,
-    beyond: Option<i128>,
+    guards: Vec<&'a Formula>,
+    found: Findings,
 }
 
 impl Bounds<'_> {
@@ -96,6 +133,12 @@ impl Bounds<'_> {
             Term::Abs(a) => self.term(a).map(|(lo, hi)| if lo >= 0 { (lo, hi) } else if hi <= 0 { (-hi, -lo) } else { (0, hi.max(-lo)) }),
             Term::Arith(op, a, b) => {
                 let (x, y) = (self.term(a), self.term(b));
+                if matches!(op, BinOp::Div | BinOp::Mod)
+                    && y.is_some_and(|(lo, hi)| lo <= 0 && 0 <= hi)
+                    && self.found.zero_divisor.is_none()
+                {
+                    self.found.zero_divisor = self.zero_of(b);
+                }
                 let ((alo, ahi), (blo, bhi)) = (x?, y?);
                 let magnitude = |lo: i128, hi: i128| lo.abs().max(hi.abs());
                 Some(match op {
@@ -114,20 +157,106 @@ impl Bounds<'_> {
         };
         if let Some((lo, hi)) = r {
             let worst = if hi > LIMIT { hi } else { lo };
-            if (hi > LIMIT || lo < -LIMIT) && self.beyond.is_none() {
-                self.beyond = Some(worst);
+            if (hi > LIMIT || lo < -LIMIT) && self.found.beyond.is_none() {
+                self.found.beyond = Some(worst);
             }
         }
         r
     }
 
     fn domain(&self, d: Domain) -> Option<(i128, i128)> {
+        let ints = self.integers(d)?;
+        Some((*ints.iter().min()?, *ints.iter().max()?))
+    }
+
+    /// The integers of a domain; `None` for the horizon's sorts, known only when solving.
+    fn integers(&self, d: Domain) -> Option<Vec<i128>> {
         let s = &self.desc.sorts[d.sort];
         if s.horizon.is_some() {
             return None;
         }
-        let ints = s.members.iter().filter_map(|v| if let Value::Int(n) = v { Some(*n as i128) } else { None });
-        let (lo, hi) = ints.fold((None, None), |(lo, hi): (Option<i128>, Option<i128>), n| (Some(lo.map_or(n, |l| l.min(n))), Some(hi.map_or(n, |h| h.max(n)))));
-        Some((lo?, hi?))
+        Some(s.members.iter().filter_map(|v| if let Value::Int(n) = v { Some(*n as i128) } else { None }).collect())
     }
+
+    /// Values of the variables and constants of `divisor` that make it zero, as `N = 0`; `None`
+    /// if there are none, or too many assignments to try (an interval alone would claim zeros
+    /// that `2*N-1` never reaches).
+    fn zero_of(&self, divisor: &Term) -> Option<String> {
+        let mut unknowns: Vec<(String, Vec<i128>)> = Vec::new();
+        self.unknowns(divisor, &mut unknowns)?;
+        let mut size: usize = 1;
+        for (_, values) in &unknowns {
+            size = size.checked_mul(values.len()).filter(|&n| n <= WITNESS_SEARCH)?;
+        }
+        let mut env: HashMap<&str, i128> = HashMap::new();
+        for mut index in 0..size {
+            for (name, values) in &unknowns {
+                env.insert(name, values[index % values.len()]);
+                index /= values.len();
+            }
+            let names = |c: super::desc::ConstId| self.desc.constants[c].name.as_str();
+            if exact(divisor, &env, &names) == Some(0) && !self.guards.iter().any(|g| excluded(g, &env, &names)) {
+                return Some(if unknowns.is_empty() {
+                    "always".to_string()
+                } else {
+                    unknowns.iter().map(|(n, _)| format!("{n} = {}", env[n.as_str()])).collect::<Vec<_>>().join(", ")
+                });
+            }
+        }
+        None
+    }
+
+    /// The variables and constants an integer term depends on, each with its integers; `None`
+    /// for a term whose values are not all known before solving.
+    fn unknowns(&self, t: &Term, out: &mut Vec<(String, Vec<i128>)>) -> Option<()> {
+        let (name, domain) = match t {
+            Term::Int(_) => return Some(()),
+            Term::Neg(a) | Term::Abs(a) => return self.unknowns(a, out),
+            Term::Arith(_, a, b) => return self.unknowns(a, out).and_then(|_| self.unknowns(b, out)),
+            Term::Var(v) => (v.clone(), *self.vars.get(v)?),
+            Term::Const(c) if c.args.is_empty() => (self.desc.constants[c.id].name.clone(), self.desc.constants[c.id].domain),
+            _ => return None,
+        };
+        if !out.iter().any(|(n, _)| *n == name) {
+            out.push((name, self.integers(domain)?));
+        }
+        Some(())
+    }
+}
+
+/// Whether a comparison is false with the variables and constants set; unknown is not false.
+fn excluded<'n>(guard: &Formula, env: &HashMap<&str, i128>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> bool {
+    let Formula::Cmp(cmp, a, b) = guard else { return false };
+    let (Some(x), Some(y)) = (exact(a, env, names), exact(b, env, names)) else { return false };
+    !match cmp {
+        Cmp::Eq => x == y,
+        Cmp::Neq => x != y,
+        Cmp::Lt => x < y,
+        Cmp::Gt => x > y,
+        Cmp::Le => x <= y,
+        Cmp::Ge => x >= y,
+    }
+}
+
+/// The value of an integer term with its variables and constants set, as clingo computes it
+/// (truncating division); `None` where it is undefined.
+fn exact<'n>(t: &Term, env: &HashMap<&str, i128>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> Option<i128> {
+    Some(match t {
+        Term::Int(n) => *n as i128,
+        Term::Var(v) => *env.get(v.as_str())?,
+        Term::Const(c) => *env.get(names(c.id))?,
+        Term::Neg(a) => -exact(a, env, names)?,
+        Term::Abs(a) => exact(a, env, names)?.abs(),
+        Term::Arith(op, a, b) => {
+            let (x, y) = (exact(a, env, names)?, exact(b, env, names)?);
+            match op {
+                BinOp::Add => x + y,
+                BinOp::Sub => x - y,
+                BinOp::Mul => x * y,
+                BinOp::Div => x.checked_div(y)?,
+                _ => x.checked_rem(y)?,
+            }
+        }
+        _ => return None,
+    })
 }

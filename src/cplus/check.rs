@@ -695,8 +695,8 @@ impl<'a> Checker<'a> {
         }
         let vars: Vec<(String, Domain)> = sc.free.into_iter().collect();
         let conditions: Vec<&Formula> = sc.conditions.iter().collect();
-        if let Some(v) = bodies.iter().find_map(|b| bounds::overflow(&self.desc, &vars, Some(b), &conditions)) {
-            self.too_large(law.span, v);
+        let found: Vec<bounds::Findings> = bodies.iter().map(|b| bounds::arithmetic(&self.desc, &vars, Some(b), &conditions)).collect();
+        if !self.arithmetic_ok(law.span, found.into_iter().reduce(bounds::Findings::or).unwrap_or_default(), "clingo drops those instances of the law, which does not apply there") {
             return;
         }
         for body in bodies {
@@ -929,8 +929,7 @@ impl<'a> Checker<'a> {
                             };
                         }
                         let vars: Vec<(String, Domain)> = sc.free.into_iter().collect();
-                        if let Some(v) = bounds::overflow(&self.desc, &vars, None, &[&f]) {
-                            self.too_large(e.span, v);
+                        if !self.arithmetic_ok(e.span, bounds::arithmetic(&self.desc, &vars, None, &[&f]), "the item does not hold there") {
                             continue;
                         }
                         formulas.push(QueryItem { formula: f, vars, span: e.span });
@@ -1100,11 +1099,21 @@ impl<'a> Checker<'a> {
         }
     }
 
-    fn too_large(&mut self, span: Span, value: i128) {
+    /// Reports what [`bounds::arithmetic`] found; false if the item cannot be translated.
+    /// `undefined` says what a division by zero makes of the item.
+    fn arithmetic_ok(&mut self, span: Span, found: bounds::Findings, undefined: &str) -> bool {
+        if let Some(zero) = found.zero_divisor {
+            self.diags.push(
+                Diagnostic::warning(span, format!("a divisor here is zero where {zero}: the division has no value, and {undefined}"))
+                    .with_help("exclude the zero in the `where` part (`N \\= 0 & …`) to say so, or narrow the sort"),
+            );
+        }
+        let Some(value) = found.beyond else { return true };
         self.diags.push(
             Diagnostic::error(span, format!("arithmetic here can reach {value}, beyond the 32-bit integers clingo computes with (±{}): it would wrap around and give wrong answers", bounds::LIMIT))
                 .with_help("narrow the sorts of the variables and constants in it, or scale the numbers down"),
         );
+        false
     }
 
     fn undeclared(&mut self, span: Span, name: &str, arity: usize, in_where: bool) {
