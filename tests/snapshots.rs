@@ -15,6 +15,7 @@ const SNAPSHOTS: &[(&str, &str)] = &[
     ("dogs", "tests/cplus/dogs.cp"),
     ("static_nonexec", "tests/cplus/static_nonexec.cp"),
     ("convoy", "tests/cplus/convoy.cp"),
+    ("solved_equations", "tests/cplus/solved_equations.cp"),
 ];
 
 #[test]

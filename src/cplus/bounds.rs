@@ -62,6 +62,13 @@ pub fn arithmetic<'a>(desc: &'a Description, vars: &[(String, Domain)], body: Op
     b.found
 }
 
+/// Whether an integer term stays within [`LIMIT`] over the sorts of its variables.
+pub fn within(desc: &Description, vars: &[(String, Domain)], t: &Term) -> bool {
+    let mut b = Bounds { desc, vars: vars.iter().cloned().collect(), guards: Vec::new(), found: Findings::default() };
+    b.term(t);
+    b.found.beyond.is_none()
+}
+
 /// The comparisons a formula's truth needs (its conjuncts'): they can exclude a divisor's zero
 /// (`N \= 0 & M = 6 // N`).
 fn comparisons<'a>(f: &'a Formula, out: &mut Vec<&'a Formula>) {

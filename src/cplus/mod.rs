@@ -7,6 +7,7 @@
 mod bounds;
 pub mod check;
 pub mod desc;
+mod equations;
 pub mod eval;
 pub mod load;
 pub mod parse;

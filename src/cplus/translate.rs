@@ -615,7 +615,14 @@ impl Translator<'_> {
     }
 
     fn conditions(&mut self, conds: &[Formula], times: &Times, body: &mut Vec<String>, out: &mut Out) {
-        let (oracle, plain): (Vec<&Formula>, Vec<&Formula>) = conds.iter().partition(|f| is_oracle_call(f));
+        let mut bound = BTreeSet::new();
+        for l in body.iter() {
+            scan_vars(l, binds(l), &mut bound, &mut BTreeSet::new());
+        }
+        let vars: Vec<(String, Domain)> = self.var_doms.iter().map(|(v, d)| (v.clone(), *d)).collect();
+        let fits = |t: &Term| super::bounds::within(self.desc, &vars, t);
+        let solved: Vec<Formula> = conds.iter().map(|f| super::equations::solve(f, &mut bound, &fits)).collect();
+        let (oracle, plain): (Vec<&Formula>, Vec<&Formula>) = solved.iter().partition(|f| is_oracle_call(f));
         for f in plain.into_iter().chain(oracle) {
             self.compile(f, true, Mode::Plain, times, body, out);
         }
