@@ -8,6 +8,7 @@
 //! object name (`f(a,1)` for a constructed one, as arguments come), `nil` (no value: the law
 //! has no instance for these arguments), or a sequence of these (one instance per element).
 //! `print` writes to stderr: stdout carries the answer (`--format json`, `causeway test`).
+//! The checker loads the blocks too, to learn their functions, with their output discarded.
 //! Nothing here knows clingo: values are [`Value`]s.
 
 use crate::oracle::Value;
@@ -32,6 +33,16 @@ pub struct LoadError {
     pub message: String,
 }
 
+/// Where the blocks' output goes while they load.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    /// To stderr, where a user reads it.
+    Stderr,
+    /// Nowhere: the checker loads the blocks to learn their functions, and solving loads them
+    /// again, so what their top level prints would be printed twice.
+    Discarded,
+}
+
 /// The functions the blocks define, ready to call.
 pub struct Functions {
     lua: Lua,
@@ -42,7 +53,7 @@ pub struct Functions {
 impl Functions {
     /// Run every block, in order, in one environment of their own (Lua's standard library
     /// visible): what they define there is what `@name` may call.
-    pub fn load(chunks: &[Chunk]) -> Result<Functions, LoadError> {
+    pub fn load(chunks: &[Chunk], output: Output) -> Result<Functions, LoadError> {
         let lua = Lua::new();
         let failed = |running, e: mlua::Error| {
             let message = lua_message(&e);
@@ -63,6 +74,9 @@ impl Functions {
         )
         .exec()
         .map_err(|e| failed(0, e))?;
+        if output == Output::Discarded {
+            lua.load("print = function() end io.output(io.tmpfile())").exec().map_err(|e| failed(0, e))?;
+        }
         for (i, c) in chunks.iter().enumerate() {
             // Blank lines before the text make Lua's line numbers the file's.
             let text = format!("{}{}", "\n".repeat(c.line.saturating_sub(1)), c.text);
@@ -175,14 +189,14 @@ mod tests {
 
     #[test]
     fn functions_take_and_give_values() {
-        let f = Functions::load(&[chunk("function inc(x) return x + 1 end\nfunction same(a, b) return a == b end\nfunction two() return {1, 'p2'} end", 3)]).unwrap();
+        let f = Functions::load(&[chunk("function inc(x) return x + 1 end\nfunction same(a, b) return a == b end\nfunction two() return {1, 'p2'} end", 3)], Output::Stderr).unwrap();
         assert_eq!(f.names().iter().collect::<Vec<_>>(), ["inc", "same", "two"]);
         assert_eq!(f.call("inc", &[Value::Int(4)]).unwrap(), [Value::Int(5)]);
         let p = |n: &str| Value::App("p".into(), vec![Value::Id(n.into())]);
         assert_eq!(f.call("same", &[p("a"), p("a")]).unwrap(), [Value::Int(1)]);
         assert_eq!(f.call("same", &[p("a"), p("b")]).unwrap(), [Value::Int(0)]);
         assert_eq!(f.call("two", &[]).unwrap(), [Value::Int(1), Value::Id("p2".into())]);
-        let g = Functions::load(&[chunk("function holes() return {1, nil, 3} end\nfunction named() return {n = 1} end\nfunction none() return {} end", 1)]).unwrap();
+        let g = Functions::load(&[chunk("function holes() return {1, nil, 3} end\nfunction named() return {n = 1} end\nfunction none() return {} end", 1)], Output::Stderr).unwrap();
         for name in ["holes", "named"] {
             assert!(g.call(name, &[]).unwrap_err().contains("not a sequence"), "{name}");
         }
@@ -191,7 +205,7 @@ mod tests {
 
     #[test]
     fn constructed_objects_come_back_as_they_went() {
-        let f = Functions::load(&[chunk("function id(x) return x end", 1)]).unwrap();
+        let f = Functions::load(&[chunk("function id(x) return x end", 1)], Output::Stderr).unwrap();
         let o = Value::App("f".into(), vec![Value::App("g".into(), vec![Value::Id("a".into()), Value::Int(-2)]), Value::Int(7)]);
         assert_eq!(f.call("id", std::slice::from_ref(&o)).unwrap(), [o]);
         assert_eq!(object("f(a,-1)").unwrap().0, Value::App("f".into(), vec![Value::Id("a".into()), Value::Int(-1)]));
@@ -202,9 +216,9 @@ mod tests {
 
     #[test]
     fn errors_name_the_file_line() {
-        let e = Functions::load(&[chunk("\nfunction (", 10)]).err().unwrap();
+        let e = Functions::load(&[chunk("\nfunction (", 10)], Output::Stderr).err().unwrap();
         assert_eq!(e.line, Some(11), "{}", e.message);
-        let f = Functions::load(&[chunk("function bad(x) return x.y end\nfunction s() return 'A b' end", 5)]).unwrap();
+        let f = Functions::load(&[chunk("function bad(x) return x.y end\nfunction s() return 'A b' end", 5)], Output::Stderr).unwrap();
         let e = f.call("bad", &[Value::Int(1)]).unwrap_err();
         assert!(e.starts_with("d.cp:5:"), "{e}");
         assert!(f.call("s", &[]).unwrap_err().contains("not an object name"));
@@ -212,16 +226,16 @@ mod tests {
 
     #[test]
     fn os_exit_is_an_error_not_the_end_of_causeway() {
-        let f = Functions::load(&[chunk("function quit(x)\n  os.exit(0)\nend", 3)]).unwrap();
+        let f = Functions::load(&[chunk("function quit(x)\n  os.exit(0)\nend", 3)], Output::Stderr).unwrap();
         assert_eq!(f.call("quit", &[Value::Int(1)]).unwrap_err(), "d.cp:4: os.exit would end causeway without an answer");
-        let e = Functions::load(&[chunk("os.exit(true)", 2)]).err().unwrap();
+        let e = Functions::load(&[chunk("os.exit(true)", 2)], Output::Stderr).err().unwrap();
         assert_eq!(e.line, Some(2), "{}", e.message);
     }
 
     #[test]
     fn an_error_in_an_earlier_blocks_function_points_there() {
         let b = |text: &str, file: &str| Chunk { text: text.into(), file: file.into(), line: 1 };
-        let e = Functions::load(&[b("\nfunction g() error('boom') end", "one"), b("local x = 1\ng()", "two")]).err().unwrap();
+        let e = Functions::load(&[b("\nfunction g() error('boom') end", "one"), b("local x = 1\ng()", "two")], Output::Stderr).err().unwrap();
         assert_eq!((e.chunk, e.line), (0, Some(2)), "{}", e.message);
     }
 }

@@ -375,7 +375,7 @@ struct Handler {
 impl Handler {
     /// The handler of a program's calls, and the horizon loop's view of them.
     fn new(oracle: Option<Rc<RefCell<OracleCalls>>>, program: &Program) -> Result<(Handler, Calls), SolveError> {
-        let lua = if program.lua.is_empty() { None } else { Some(crate::lua::Functions::load(&program.lua).map_err(|e| SolveError::Lua(e.message))?) };
+        let lua = if program.lua.is_empty() { None } else { Some(crate::lua::Functions::load(&program.lua, crate::lua::Output::Stderr).map_err(|e| SolveError::Lua(e.message))?) };
         let lua_error = Rc::new(RefCell::new(None));
         let calls = Calls { oracle: oracle.clone(), lua_error: lua_error.clone() };
         Ok((Handler { oracle, lua, lua_error, seen: HashMap::new() }, calls))

@@ -394,6 +394,8 @@ fn what_lua_prints_goes_to_stderr_not_into_the_answer() {
     assert_eq!(code, 0, "{out}{err}");
     assert!(out.trim_start().starts_with('{'), "{out}");
     assert!(err.contains("loaded") && err.contains("written") && err.contains("one\t1"), "{err}");
+    // Once: the checker's own load of the blocks prints nothing.
+    assert_eq!((err.matches("loaded").count(), err.matches("written").count()), (1, 1), "{err}");
     let (code, out, err) = causeway(&["test", "tests/data/lua_print.cp"]);
     assert_eq!(code, 0, "{out}{err}");
 }

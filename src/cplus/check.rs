@@ -570,7 +570,7 @@ impl<'a> Checker<'a> {
         let blocks = &self.desc.lua;
         // A name of its own for each block: an error may be in another block than the running one.
         let chunks: Vec<lua::Chunk> = blocks.iter().enumerate().map(|(i, b)| lua::Chunk { text: b.text.clone(), file: format!("block{i}"), line: 1 }).collect();
-        match lua::Functions::load(&chunks) {
+        match lua::Functions::load(&chunks, lua::Output::Discarded) {
             Ok(f) => self.lua_functions = Some(f.names().clone()),
             Err(e) => {
                 self.lua_functions = None;
