@@ -103,17 +103,11 @@ pub enum CompareError {
 }
 
 pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
-    // A hand-written side takes its horizon from the C+ side's query unless one is given.
     let prepared_a = prepare(a, req)?;
     let prepared_b = prepare(b, req)?;
-    let maxstep = req
-        .maxstep
-        .clone()
-        .or(prepared_a.maxstep.clone())
-        .or(prepared_b.maxstep.clone())
-        .ok_or_else(|| CompareError::Input("neither side gives a maxstep: pass --maxstep".into()))?;
-    let a = run_side(a, prepared_a, &maxstep, req)?;
-    let b = run_side(b, prepared_b, &maxstep, req)?;
+    let (maxstep_a, maxstep_b) = horizons(req, &prepared_a, &prepared_b)?;
+    let a = run_side(a, prepared_a, &maxstep_a, req)?;
+    let b = run_side(b, prepared_b, &maxstep_b, req)?;
     let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
     let (plans_a, plans_b, histories_a, histories_b) = (plans(&a), plans(&b), histories(&a), histories(&b));
@@ -148,6 +142,20 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         histories_equal,
         plans_only,
     })
+}
+
+/// The horizon of each side: `--maxstep` for both, else a C+ side's own query's (a query is part
+/// of what a description means, so two C+ sides whose queries ask for other lengths differ), and
+/// a hand-written side, which has no query, takes the other side's.
+fn horizons(req: &Request, a: &Prepared, b: &Prepared) -> Result<(MaxStep, MaxStep), CompareError> {
+    if let Some(m) = &req.maxstep {
+        return Ok((m.clone(), m.clone()));
+    }
+    let own = |x: &Prepared, other: &Prepared| x.maxstep.clone().or_else(|| other.maxstep.clone());
+    match (own(a, b), own(b, a)) {
+        (Some(ma), Some(mb)) => Ok((ma, mb)),
+        _ => Err(CompareError::Input("neither side gives a maxstep: pass --maxstep".into())),
+    }
 }
 
 struct Prepared {

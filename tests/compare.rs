@@ -127,3 +127,15 @@ fn a_side_stopped_by_the_time_limit_leaves_the_comparison_undecided_with_the_tim
     assert_eq!((v["timed_out"].as_bool(), v["decided"].as_bool(), v["equivalent"].as_bool()), (Some(true), Some(false), Some(false)));
     assert!(String::from_utf8_lossy(&out.stderr).contains("stopped sides A and B"));
 }
+
+#[test]
+fn each_cplus_side_is_solved_at_its_own_querys_length() {
+    // The same domain and goal, asked at lengths 2 and 3: B's query was replaced by A's, and
+    // the two were reported equivalent.
+    let v = compare("tests/data/toggle-in-2.cp", "tests/data/toggle-in-3.cp", &[]);
+    assert_eq!((&v["a"]["maxstep"], &v["b"]["maxstep"]), (&2.into(), &3.into()), "{v}");
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    // --maxstep still sets both.
+    let v = compare("tests/data/toggle-in-2.cp", "tests/data/toggle-in-3.cp", &["--maxstep", "3"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
+}

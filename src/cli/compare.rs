@@ -23,7 +23,8 @@ pub struct CompareArgs {
     /// Query label of the C+ sides (default: query 0, else the first).
     #[arg(long, short = 'q')]
     pub query: Option<String>,
-    /// Horizon for both sides: `N`, `A..B` or `A..infinity` (default: the C+ query's).
+    /// Horizon for both sides: `N`, `A..B` or `A..infinity` (default: each C+ side's own
+    /// query's; a hand-written side takes the other side's).
     #[arg(long)]
     pub maxstep: Option<String>,
     /// Models per side at the answer length (0 = all, needed to decide equivalence).
