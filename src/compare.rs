@@ -18,6 +18,9 @@ use std::collections::BTreeSet;
 use std::rc::Rc;
 use std::path::{Path, PathBuf};
 
+/// The atoms of each state, or of each step's actions, of a history.
+type Steps = Vec<Vec<String>>;
+
 /// One side of a comparison.
 #[derive(Clone, Debug)]
 pub enum Side {
@@ -123,7 +126,7 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
-    let first_missing = |x: &SideReport, ys: &BTreeSet<Vec<Vec<String>>>, yh: &BTreeSet<(Vec<Vec<String>>, Vec<Vec<String>>)>| {
+    let first_missing = |x: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
         if !decided || equivalent {
             return None;
         }
