@@ -71,6 +71,31 @@ fn wrong_expectations_fail_and_update_fixes_them() {
 }
 
 #[test]
+fn update_of_an_expected_json_changes_only_the_values_it_corrects() {
+    // The whole file was written anew in serde's layout (one space of indent, every list
+    // broken over lines), so a hand-kept file lost its layout to an update of one value.
+    let dir = scratch("update-json", &[("cplus/lamps.cp", "lamps.cp")]);
+    let entries = [
+        r#"  {"files": ["lamps.cp"], "query": "0", "result": "SATISFIABLE",   "maxstep": 5, "basis": "kept"},"#,
+        r#"  {"files": ["lamps.cp"], "query": "1", "result": "SATISFIABLE", "maxstep": null},"#,
+        r#"  {"query": "3", "files": ["lamps.cp"], "result": "SATISFIABLE", "maxstep": 1, "model_count": 7},"#,
+        r#"  {"files": ["lamps.cp"], "query": "reach", "result": "SATISFIABLE", "maxstep": 2, "model_count": 2}"#,
+    ];
+    let text = format!("[\r\n{}\r\n]", entries.join("\r\n"));
+    std::fs::write(dir.join("expected.json"), &text).unwrap();
+    let (out, stdout) = test(&["--update"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    let want = text
+        .replacen(r#""maxstep": 5"#, r#""maxstep": 2"#, 1)
+        .replacen(r#""query": "1", "result": "SATISFIABLE""#, r#""query": "1", "result": "UNSATISFIABLE""#, 1)
+        .replacen(r#""model_count": 7"#, r#""model_count": 6"#, 1);
+    assert_eq!(std::fs::read_to_string(dir.join("expected.json")).unwrap(), want);
+    let (out, stdout) = test(&[], &dir);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn bad_input_names_the_file_and_line() {
     let dir = scratch("bad", &[("cplus/lamps.cp", "lamps.cp")]);
     edit(&dir.join("lamps.cp"), "% expect: query 1: UNSATISFIABLE", "% expect: query 1: UNSAT");

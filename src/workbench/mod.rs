@@ -31,6 +31,7 @@
 pub mod case;
 pub mod discover;
 pub mod expect;
+pub mod json_edit;
 pub mod outcome;
 pub mod runner;
 pub mod update;

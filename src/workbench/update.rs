@@ -5,6 +5,7 @@
 use super::case::{Case, Check, Origin};
 use crate::diag::lines_with_endings;
 use super::expect::{Directive, comment_line, parse_directives};
+use super::json_edit::set_members;
 use super::outcome::{Diff, diag_diff, observed};
 use super::runner::CaseResult;
 use serde_json::Value;
@@ -102,27 +103,25 @@ fn origin_line(case: &Case) -> Option<usize> {
     }
 }
 
+/// Rewrites the changed values inside the file's own text, so its layout, key order and other
+/// members stay byte for byte (the shared suite's file is edited by hand too).
 fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
     let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
-    let mut v: Value = serde_json::from_str(&text).map_err(|e| format!("{}: bad JSON: {e}", file.display()))?;
+    let mut edits = Vec::new();
     for (index, case, r) in items {
         let Check::Query { expect, .. } = &case.check else { unreachable!("JSON entries are queries") };
         let Some(Ok(got)) = r.actual.answer.as_ref().map(|a| observed(expect, a)) else {
             stuck.push(case.name.clone());
             continue;
         };
-        let entry = v.get_mut(index).and_then(Value::as_object_mut).ok_or_else(|| format!("{}: entry {index} vanished", file.display()))?;
-        entry.insert("result".into(), (if got.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" }).into());
+        edits.push((*index, "result", Value::from(if got.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" }).to_string()));
         if got.satisfiable {
-            entry.insert("maxstep".into(), got.maxstep.into());
+            edits.push((*index, "maxstep", Value::from(got.maxstep).to_string()));
             if let Some(n) = got.models {
-                entry.insert("model_count".into(), n.into());
+                edits.push((*index, "model_count", n.to_string()));
             }
         }
     }
-    let mut out = Vec::new();
-    let fmt = serde_json::ser::PrettyFormatter::with_indent(b" ");
-    serde::Serialize::serialize(&v, &mut serde_json::Serializer::with_formatter(&mut out, fmt)).map_err(|e| e.to_string())?;
-    out.push(b'\n');
+    let out = set_members(&text, &edits).map_err(|e| format!("{}: {e}", file.display()))?;
     std::fs::write(file, out).map_err(|e| format!("{}: {e}", file.display()))
 }
