@@ -96,6 +96,19 @@ fn update_of_an_expected_json_changes_only_the_values_it_corrects() {
 }
 
 #[test]
+fn an_answer_cut_short_by_the_time_limit_says_so() {
+    // The diff said only "N models found but not all enumerated" (or "result UNKNOWN"), not
+    // that --timeout had stopped the run.
+    let dir = scratch("cut-short", &[("data/many_models.cp", "many.cp")]);
+    let text = std::fs::read_to_string(dir.join("many.cp")).unwrap();
+    std::fs::write(dir.join("many.cp"), format!("% expect: query 0: SATISFIABLE maxstep 0 models 16777216\n{text}")).unwrap();
+    let (out, stdout) = test(&["--timeout", "0.5"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("models found but not all enumerated: exit 3 (timeout)"), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn bad_input_names_the_file_and_line() {
     let dir = scratch("bad", &[("cplus/lamps.cp", "lamps.cp")]);
     edit(&dir.join("lamps.cp"), "% expect: query 1: UNSATISFIABLE", "% expect: query 1: UNSAT");

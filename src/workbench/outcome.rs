@@ -134,7 +134,8 @@ pub fn compare(check: &Check, actual: &Actual) -> Diff {
                     }
                     Err(why) => {
                         diff.expected.push(expect.to_string());
-                        diff.actual.push(why);
+                        // An answer cut short says what cut it (exit 3: the time limit).
+                        diff.actual.push(if actual.exit == Exit::Code(0) { why } else { format!("{why}: {}", failure(actual)) });
                     }
                 },
                 None => {
