@@ -94,6 +94,10 @@ pub struct Request<'a> {
     /// Models per side at the answer length; 0 = all (needed to decide equivalence).
     pub models: usize,
     pub timeout: Option<std::time::Duration>,
+    /// Told `true` as each side's solving begins and `false` once clingo's work is over (the
+    /// plan and history sets are compared after it), so that a caller's watchdog gives each
+    /// side its own time limit and never ends a comparison whose sides have answered.
+    pub solving: &'a dyn Fn(bool),
 }
 
 /// Why a comparison could not be made.
@@ -111,6 +115,7 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let (maxstep_a, maxstep_b) = horizons(req, &prepared_a, &prepared_b)?;
     let a = run_side(a, prepared_a, &maxstep_a, req)?;
     let b = run_side(b, prepared_b, &maxstep_b, req)?;
+    (req.solving)(false);
     let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
     let (plans_a, plans_b, histories_a, histories_b) = (plans(&a), plans(&b), histories(&a), histories(&b));
@@ -222,6 +227,7 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Resul
     let solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args, progress: None };
     let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
+    (req.solving)(true);
     let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.

@@ -139,3 +139,23 @@ fn each_cplus_side_is_solved_at_its_own_querys_length() {
     let v = compare("tests/data/toggle-in-2.cp", "tests/data/toggle-in-3.cp", &["--maxstep", "3"]);
     assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
 }
+
+#[test]
+fn sides_that_answer_within_their_limits_are_reported_even_if_together_they_take_longer() {
+    // Each side enumerates for its whole second and both answer; one watchdog for both, due
+    // 2.5 s after the start, ended the comparison while it compared the plan sets, printed
+    // "a": null, "b": null and blamed grounding.
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .args(["compare", "tests/data/many_models.cp", "tests/data/many_models.cp", "--timeout", "1", "--format", "json"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(!stderr.contains("still grounding"), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    for side in ["a", "b"] {
+        assert_eq!((v[side]["result"].as_str(), v[side]["exhausted"].as_bool()), (Some("SATISFIABLE"), Some(false)), "{side}: {v}");
+        assert!(v[side]["model_count"].as_u64() > Some(0), "{side}: {v}");
+    }
+}

@@ -12,7 +12,9 @@ use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use super::ending::Deadline;
 
 #[derive(Args, Debug)]
 pub struct CompareArgs {
@@ -69,15 +71,17 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(EXIT_INPUT);
         }
     };
-    if let Some(limit) = args.timeout {
-        watchdog(Duration::from_secs_f64(limit), args.format);
-    }
+    let solving: Box<dyn Fn(bool)> = match args.timeout {
+        Some(limit) => Box::new(watchdog(Duration::from_secs_f64(limit), args.format)),
+        None => Box::new(|_| {}),
+    };
     let req = Request {
         instance: instance.as_ref(),
         query: args.query.as_deref(),
         maxstep,
         models: args.models,
         timeout: args.timeout.map(Duration::from_secs_f64),
+        solving: &*solving,
     };
     let c = match compare(&a, &b, &req) {
         Ok(c) => c,
@@ -105,16 +109,22 @@ pub fn run(args: CompareArgs) -> ExitCode {
     }
 }
 
-/// If the two sides are still busy a little after both their limits (clingo grounding), end
-/// with an undecided report and the timeout code, as `solve` does.
-fn watchdog(limit: Duration, format: Format) {
-    let end = std::time::Instant::now() + 2 * limit + Duration::from_millis(500).max(limit / 5);
-    super::ending::at(end, super::EXIT_TIMEOUT.into(), move || {
+/// If a side is still busy a little after its own limit (clingo grounding), end with an
+/// undecided report and the timeout code, as `solve` does. Returns the request's `solving`:
+/// each side's solving starts its own limit, and the end of clingo's work stops the watch (one
+/// deadline for both sides, from the start, ended comparisons whose sides had both answered
+/// within their limits but together took longer, and threw their answers away).
+fn watchdog(limit: Duration, format: Format) -> impl Fn(bool) {
+    let grace = Duration::from_millis(500).max(limit / 10);
+    // Reading and translating the sides come first, under the limit too.
+    let deadline = Arc::new(Deadline::new(Some(Instant::now() + limit + grace)));
+    super::ending::watch(deadline.clone(), super::EXIT_TIMEOUT.into(), move || {
         if format == Format::Json {
             say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "a": null, "b": null}));
         }
         eprintln!("causeway: the time limit ended the comparison while clingo was still grounding");
     });
+    move |busy| deadline.set(busy.then(|| Instant::now() + limit + grace))
 }
 
 fn side_json(s: &SideReport) -> serde_json::Value {

@@ -3,8 +3,8 @@
 //! a thread of ours prints a report for it and ends the process. One flag for the whole
 //! process, so that the run's report and this one never both print.
 
-use std::sync::Mutex;
-use std::time::Instant;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 /// Set once the run's own report has begun.
 static REPORTED: Mutex<bool> = Mutex::new(false);
@@ -19,8 +19,42 @@ pub fn reporting() {
 
 /// At `at`, end the run with `report` and exit code `code`, unless it has begun its own report.
 pub fn at(at: Instant, code: i32, report: impl FnOnce() + Send + 'static) {
+    watch(Arc::new(Deadline::new(Some(at))), code, report);
+}
+
+/// When a watchdog ends the run, for a run of several stages with a time limit each (the sides
+/// of a comparison): each stage moves it to its own start plus its limit, and `None` holds it
+/// off while nothing can hang (no clingo call is running).
+pub struct Deadline(Mutex<Option<Instant>>);
+
+impl Deadline {
+    pub fn new(at: Option<Instant>) -> Deadline {
+        Deadline(Mutex::new(at))
+    }
+
+    pub fn set(&self, at: Option<Instant>) {
+        if let Ok(mut d) = self.0.lock() {
+            *d = at;
+        }
+    }
+
+    fn due(&self) -> Option<Instant> {
+        self.0.lock().ok().and_then(|d| *d)
+    }
+}
+
+/// Once `deadline` has passed, end the run with `report` and exit code `code`, unless it has
+/// begun its own report. Looks again at least every 50 ms, since the deadline may move.
+pub fn watch(deadline: Arc<Deadline>, code: i32, report: impl FnOnce() + Send + 'static) {
+    const LOOK: Duration = Duration::from_millis(50);
     std::thread::spawn(move || {
-        std::thread::sleep(at.saturating_duration_since(Instant::now()));
+        loop {
+            match deadline.due() {
+                Some(at) if Instant::now() >= at => break,
+                Some(at) => std::thread::sleep(at.saturating_duration_since(Instant::now()).min(LOOK)),
+                None => std::thread::sleep(LOOK),
+            }
+        }
         now(code, report);
     });
 }
