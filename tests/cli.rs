@@ -480,3 +480,15 @@ fn an_asp_file_given_to_solve_is_named_as_asp() {
     assert_eq!(code, 1);
     assert!(err.contains("this is read as C+; a hand-written ASP encoding (.lp) runs with `causeway compare`"), "{err}");
 }
+
+#[test]
+fn a_translation_chosen_for_a_hand_written_side_is_a_usage_error() {
+    // It was ignored: `--encoding-b peer` on an .lp side ran the file as it is.
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", "encodings/blocks.lp", "--encoding-b", "peer"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--encoding-b chooses the translation of a C+ side, and encodings/blocks.lp is a hand-written ASP encoding"), "{err}");
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.lp", "encodings/blocks.cp", "--encoding-a", "standard", "--maxstep", "4"]);
+    assert_eq!(code, 2, "{err}");
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", "encodings/blocks.lp", "--encoding-a", "pairwise"]);
+    assert_eq!(code, 0, "a C+ side takes one: {err}");
+}

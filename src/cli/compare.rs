@@ -10,7 +10,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use clap::Args;
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -32,12 +32,12 @@ pub struct CompareArgs {
     /// Models per side at the answer length (0 = all, needed to decide equivalence).
     #[arg(long, short = 'n', default_value_t = 0)]
     pub models: usize,
-    /// Translation of side A when it is C+.
-    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
-    pub encoding_a: EncodingArg,
-    /// Translation of side B when it is C+.
-    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
-    pub encoding_b: EncodingArg,
+    /// Translation of side A, which must be C+ (default: standard).
+    #[arg(long, value_enum)]
+    pub encoding_a: Option<EncodingArg>,
+    /// Translation of side B, which must be C+ (default: standard).
+    #[arg(long, value_enum)]
+    pub encoding_b: Option<EncodingArg>,
     /// Time limit for each side, in seconds; a side that reaches it is UNKNOWN and the
     /// comparison undecided (exit code 3).
     #[arg(long, value_parser = super::seconds)]
@@ -62,8 +62,13 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(super::EXIT_USAGE);
         }
     };
-    let a = Side::from_path(&args.a, args.encoding_a.into());
-    let b = Side::from_path(&args.b, args.encoding_b.into());
+    let (a, b) = match (side(&args.a, args.encoding_a, "--encoding-a"), side(&args.b, args.encoding_b, "--encoding-b")) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(e), _) | (_, Err(e)) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(super::EXIT_USAGE);
+        }
+    };
     let instance = match args.scene.as_deref().map(|s| scene_instance(s, args.externals)).transpose() {
         Ok(i) => i,
         Err(e) => {
@@ -109,6 +114,16 @@ pub fn run(args: CompareArgs) -> ExitCode {
     }
 }
 
+/// A side from its path. A translation is chosen for a C+ side only: given for a hand-written
+/// one it would be ignored without a word, so it is a usage error.
+fn side(file: &Path, encoding: Option<EncodingArg>, flag: &str) -> Result<Side, String> {
+    let side = Side::from_path(file, encoding.unwrap_or(EncodingArg::Standard).into());
+    match (&side, encoding) {
+        (Side::Asp { .. }, Some(_)) => Err(format!("{flag} chooses the translation of a C+ side, and {} is a hand-written ASP encoding", file.display())),
+        _ => Ok(side),
+    }
+}
+
 /// If a side is still busy a little after its own limit (clingo grounding), end with an
 /// undecided report and the timeout code, as `solve` does. Returns the request's `solving`:
 /// each side's solving starts its own limit, and the end of clingo's work stops the watch (one
@@ -138,7 +153,7 @@ fn side_json(s: &SideReport) -> serde_json::Value {
 }
 
 /// A scene's true problem for both sides, and the ground-truth oracle if `externals`.
-fn scene_instance(scene_file: &std::path::Path, externals: bool) -> Result<Instance, String> {
+fn scene_instance(scene_file: &Path, externals: bool) -> Result<Instance, String> {
     use crate::oracle::Oracle;
     use crate::perception::{GroundTruth, Scene, session};
     let (db, _) = session::builtin();
