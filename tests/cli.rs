@@ -482,7 +482,7 @@ fn an_asp_file_given_to_solve_is_named_as_asp() {
 }
 
 #[test]
-fn a_translation_chosen_for_a_hand_written_side_is_a_usage_error() {
+fn a_translation_or_query_chosen_for_hand_written_sides_is_a_usage_error() {
     // It was ignored: `--encoding-b peer` on an .lp side ran the file as it is.
     let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", "encodings/blocks.lp", "--encoding-b", "peer"]);
     assert_eq!(code, 2, "{err}");
@@ -491,4 +491,8 @@ fn a_translation_chosen_for_a_hand_written_side_is_a_usage_error() {
     assert_eq!(code, 2, "{err}");
     let (code, _, err) = causeway(&["compare", "encodings/blocks.cp", "encodings/blocks.lp", "--encoding-a", "pairwise"]);
     assert_eq!(code, 0, "a C+ side takes one: {err}");
+    // Nor has a hand-written side a query to choose.
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.lp", "encodings/blocks.lp", "--maxstep", "4", "--query", "7"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--query 7 names a query of a C+ side"), "{err}");
 }

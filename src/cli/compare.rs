@@ -62,9 +62,9 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(super::EXIT_USAGE);
         }
     };
-    let (a, b) = match (side(&args.a, args.encoding_a, "--encoding-a"), side(&args.b, args.encoding_b, "--encoding-b")) {
-        (Ok(a), Ok(b)) => (a, b),
-        (Err(e), _) | (_, Err(e)) => {
+    let (a, b) = match sides(&args) {
+        Ok(sides) => sides,
+        Err(e) => {
             eprintln!("causeway: {e}");
             return ExitCode::from(super::EXIT_USAGE);
         }
@@ -112,6 +112,17 @@ pub fn run(args: CompareArgs) -> ExitCode {
         eprintln!("causeway: the time limit stopped {sides}: the comparison is undecided");
         ExitCode::from(super::EXIT_TIMEOUT)
     }
+}
+
+/// The two sides, refusing the options that would be ignored: a translation for a hand-written
+/// side, a query label where neither side is C+ (hand-written encodings have no queries).
+fn sides(args: &CompareArgs) -> Result<(Side, Side), String> {
+    let a = side(&args.a, args.encoding_a, "--encoding-a")?;
+    let b = side(&args.b, args.encoding_b, "--encoding-b")?;
+    if let (Some(q), Side::Asp { .. }, Side::Asp { .. }) = (&args.query, &a, &b) {
+        return Err(format!("--query {q} names a query of a C+ side, and both sides are hand-written ASP encodings"));
+    }
+    Ok((a, b))
 }
 
 /// A side from its path. A translation is chosen for a C+ side only: given for a hand-written
