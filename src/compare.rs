@@ -18,6 +18,9 @@ use std::collections::BTreeSet;
 use std::rc::Rc;
 use std::path::{Path, PathBuf};
 
+/// The atoms of each state, or of each step's actions, of a history.
+type Steps = Vec<Vec<String>>;
+
 /// One side of a comparison.
 #[derive(Clone, Debug)]
 pub enum Side {
@@ -91,6 +94,10 @@ pub struct Request<'a> {
     /// Models per side at the answer length; 0 = all (needed to decide equivalence).
     pub models: usize,
     pub timeout: Option<std::time::Duration>,
+    /// Told `true` as each side's solving begins and `false` once clingo's work is over (the
+    /// plan and history sets are compared after it), so that a caller's watchdog gives each
+    /// side its own time limit and never ends a comparison whose sides have answered.
+    pub solving: &'a dyn Fn(bool),
 }
 
 /// Why a comparison could not be made.
@@ -102,21 +109,13 @@ pub enum CompareError {
     Solver(String, crate::solve::SolveError),
 }
 
-/// The listed atoms of each step: a plan's actions, or a history's states.
-type Steps = Vec<Vec<String>>;
-
 pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
-    // A hand-written side takes its horizon from the C+ side's query unless one is given.
     let prepared_a = prepare(a, req)?;
     let prepared_b = prepare(b, req)?;
-    let maxstep = req
-        .maxstep
-        .clone()
-        .or(prepared_a.maxstep.clone())
-        .or(prepared_b.maxstep.clone())
-        .ok_or_else(|| CompareError::Input("neither side gives a maxstep: pass --maxstep".into()))?;
-    let a = run_side(a, prepared_a, &maxstep, req)?;
-    let b = run_side(b, prepared_b, &maxstep, req)?;
+    let (maxstep_a, maxstep_b) = horizons(req, &prepared_a, &prepared_b)?;
+    let a = run_side(a, prepared_a, &maxstep_a, req)?;
+    let b = run_side(b, prepared_b, &maxstep_b, req)?;
+    (req.solving)(false);
     let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
     let (plans_a, plans_b, histories_a, histories_b) = (plans(&a), plans(&b), histories(&a), histories(&b));
@@ -151,6 +150,20 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         histories_equal,
         plans_only,
     })
+}
+
+/// The horizon of each side: `--maxstep` for both, else a C+ side's own query's (a query is part
+/// of what a description means, so two C+ sides whose queries ask for other lengths differ), and
+/// a hand-written side, which has no query, takes the other side's.
+fn horizons(req: &Request, a: &Prepared, b: &Prepared) -> Result<(MaxStep, MaxStep), CompareError> {
+    if let Some(m) = &req.maxstep {
+        return Ok((m.clone(), m.clone()));
+    }
+    let own = |x: &Prepared, other: &Prepared| x.maxstep.clone().or_else(|| other.maxstep.clone());
+    match (own(a, b), own(b, a)) {
+        (Some(ma), Some(mb)) => Ok((ma, mb)),
+        _ => Err(CompareError::Input("neither side gives a maxstep: pass --maxstep".into())),
+    }
 }
 
 struct Prepared {
@@ -214,6 +227,7 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Resul
     let solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args, progress: None };
     let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
+    (req.solving)(true);
     let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.

@@ -127,3 +127,35 @@ fn a_side_stopped_by_the_time_limit_leaves_the_comparison_undecided_with_the_tim
     assert_eq!((v["timed_out"].as_bool(), v["decided"].as_bool(), v["equivalent"].as_bool()), (Some(true), Some(false), Some(false)));
     assert!(String::from_utf8_lossy(&out.stderr).contains("stopped sides A and B"));
 }
+
+#[test]
+fn each_cplus_side_is_solved_at_its_own_querys_length() {
+    // The same domain and goal, asked at lengths 2 and 3: B's query was replaced by A's, and
+    // the two were reported equivalent.
+    let v = compare("tests/data/toggle-in-2.cp", "tests/data/toggle-in-3.cp", &[]);
+    assert_eq!((&v["a"]["maxstep"], &v["b"]["maxstep"]), (&2.into(), &3.into()), "{v}");
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    // --maxstep still sets both.
+    let v = compare("tests/data/toggle-in-2.cp", "tests/data/toggle-in-3.cp", &["--maxstep", "3"]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
+}
+
+#[test]
+fn sides_that_answer_within_their_limits_are_reported_even_if_together_they_take_longer() {
+    // Each side enumerates for its whole second and both answer; one watchdog for both, due
+    // 2.5 s after the start, ended the comparison while it compared the plan sets, printed
+    // "a": null, "b": null and blamed grounding.
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .args(["compare", "tests/data/many_models.cp", "tests/data/many_models.cp", "--timeout", "1", "--format", "json"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(!stderr.contains("still grounding"), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    for side in ["a", "b"] {
+        assert_eq!((v[side]["result"].as_str(), v[side]["exhausted"].as_bool()), (Some("SATISFIABLE"), Some(false)), "{side}: {v}");
+        assert!(v[side]["model_count"].as_u64() > Some(0), "{side}: {v}");
+    }
+}

@@ -10,9 +10,11 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use clap::Args;
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Duration;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use super::ending::Deadline;
 
 #[derive(Args, Debug)]
 pub struct CompareArgs {
@@ -23,18 +25,19 @@ pub struct CompareArgs {
     /// Query label of the C+ sides (default: query 0, else the first).
     #[arg(long, short = 'q')]
     pub query: Option<String>,
-    /// Horizon for both sides: `N`, `A..B` or `A..infinity` (default: the C+ query's).
+    /// Horizon for both sides: `N`, `A..B` or `A..infinity` (default: each C+ side's own
+    /// query's; a hand-written side takes the other side's).
     #[arg(long)]
     pub maxstep: Option<String>,
     /// Models per side at the answer length (0 = all, needed to decide equivalence).
     #[arg(long, short = 'n', default_value_t = 0)]
     pub models: usize,
-    /// Translation of side A when it is C+.
-    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
-    pub encoding_a: EncodingArg,
-    /// Translation of side B when it is C+.
-    #[arg(long, value_enum, default_value_t = EncodingArg::Standard)]
-    pub encoding_b: EncodingArg,
+    /// Translation of side A, which must be C+ (default: standard).
+    #[arg(long, value_enum)]
+    pub encoding_a: Option<EncodingArg>,
+    /// Translation of side B, which must be C+ (default: standard).
+    #[arg(long, value_enum)]
+    pub encoding_b: Option<EncodingArg>,
     /// Time limit for each side, in seconds; a side that reaches it is UNKNOWN and the
     /// comparison undecided (exit code 3).
     #[arg(long, value_parser = super::seconds)]
@@ -59,8 +62,13 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(super::EXIT_USAGE);
         }
     };
-    let a = Side::from_path(&args.a, args.encoding_a.into());
-    let b = Side::from_path(&args.b, args.encoding_b.into());
+    let (a, b) = match sides(&args) {
+        Ok(sides) => sides,
+        Err(e) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(super::EXIT_USAGE);
+        }
+    };
     let instance = match args.scene.as_deref().map(|s| scene_instance(s, args.externals)).transpose() {
         Ok(i) => i,
         Err(e) => {
@@ -68,15 +76,17 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(EXIT_INPUT);
         }
     };
-    if let Some(limit) = args.timeout {
-        watchdog(Duration::from_secs_f64(limit), args.format);
-    }
+    let solving: Box<dyn Fn(bool)> = match args.timeout {
+        Some(limit) => Box::new(watchdog(Duration::from_secs_f64(limit), args.format)),
+        None => Box::new(|_| {}),
+    };
     let req = Request {
         instance: instance.as_ref(),
         query: args.query.as_deref(),
         maxstep,
         models: args.models,
         timeout: args.timeout.map(Duration::from_secs_f64),
+        solving: &*solving,
     };
     let c = match compare(&a, &b, &req) {
         Ok(c) => c,
@@ -104,16 +114,43 @@ pub fn run(args: CompareArgs) -> ExitCode {
     }
 }
 
-/// If the two sides are still busy a little after both their limits (clingo grounding), end
-/// with an undecided report and the timeout code, as `solve` does.
-fn watchdog(limit: Duration, format: Format) {
-    let end = std::time::Instant::now() + 2 * limit + Duration::from_millis(500).max(limit / 5);
-    super::ending::at(end, super::EXIT_TIMEOUT.into(), move || {
+/// The two sides, refusing the options that would be ignored: a translation for a hand-written
+/// side, a query label where neither side is C+ (hand-written encodings have no queries).
+fn sides(args: &CompareArgs) -> Result<(Side, Side), String> {
+    let a = side(&args.a, args.encoding_a, "--encoding-a")?;
+    let b = side(&args.b, args.encoding_b, "--encoding-b")?;
+    if let (Some(q), Side::Asp { .. }, Side::Asp { .. }) = (&args.query, &a, &b) {
+        return Err(format!("--query {q} names a query of a C+ side, and both sides are hand-written ASP encodings"));
+    }
+    Ok((a, b))
+}
+
+/// A side from its path. A translation is chosen for a C+ side only: given for a hand-written
+/// one it would be ignored without a word, so it is a usage error.
+fn side(file: &Path, encoding: Option<EncodingArg>, flag: &str) -> Result<Side, String> {
+    let side = Side::from_path(file, encoding.unwrap_or(EncodingArg::Standard).into());
+    match (&side, encoding) {
+        (Side::Asp { .. }, Some(_)) => Err(format!("{flag} chooses the translation of a C+ side, and {} is a hand-written ASP encoding", file.display())),
+        _ => Ok(side),
+    }
+}
+
+/// If a side is still busy a little after its own limit (clingo grounding), end with an
+/// undecided report and the timeout code, as `solve` does. Returns the request's `solving`:
+/// each side's solving starts its own limit, and the end of clingo's work stops the watch (one
+/// deadline for both sides, from the start, ended comparisons whose sides had both answered
+/// within their limits but together took longer, and threw their answers away).
+fn watchdog(limit: Duration, format: Format) -> impl Fn(bool) {
+    let grace = Duration::from_millis(500).max(limit / 10);
+    // Reading and translating the sides come first, under the limit too.
+    let deadline = Arc::new(Deadline::new(Some(Instant::now() + limit + grace)));
+    super::ending::watch(deadline.clone(), super::EXIT_TIMEOUT.into(), move || {
         if format == Format::Json {
             say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "a": null, "b": null}));
         }
         eprintln!("causeway: the time limit ended the comparison while clingo was still grounding");
     });
+    move |busy| deadline.set(busy.then(|| Instant::now() + limit + grace))
 }
 
 fn side_json(s: &SideReport) -> serde_json::Value {
@@ -127,7 +164,7 @@ fn side_json(s: &SideReport) -> serde_json::Value {
 }
 
 /// A scene's true problem for both sides, and the ground-truth oracle if `externals`.
-fn scene_instance(scene_file: &std::path::Path, externals: bool) -> Result<Instance, String> {
+fn scene_instance(scene_file: &Path, externals: bool) -> Result<Instance, String> {
     use crate::oracle::Oracle;
     use crate::perception::{GroundTruth, Scene, session};
     let (db, _) = session::builtin();
