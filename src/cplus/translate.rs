@@ -1254,35 +1254,42 @@ fn conjuncts(f: &Formula) -> Vec<&Formula> {
 }
 
 /// True for `0: F` where F mentions fluents and rigid constants only: such items hold for
-/// every horizon and can constrain the base part directly.
+/// every horizon and can constrain the base part directly. Not when F has a stamp of its own,
+/// a sub-formula `k: G` or a term `(k: c)`: base is grounded at horizon 0, where any later
+/// stamp is outside the history.
 fn only_at_zero_fluents(f: &Formula, desc: &Description) -> bool {
     let Formula::At(Term::Int(0), inner) = f else { return false };
     let mut ok = true;
     super::check::visit_atoms(inner, &mut |c| ok &= !desc.constants[c].is_action());
     let mut nested = false;
     walk(inner, &mut |g| nested |= matches!(g, Formula::At(..)));
-    ok && !nested && !mentions_maxstep(inner)
+    ok && !nested && !mentions_term(inner, &|t| matches!(t, Term::Maxstep | Term::At(..)))
 }
 
 fn mentions_maxstep(f: &Formula) -> bool {
-    fn term(t: &Term) -> bool {
-        match t {
-            Term::Maxstep => true,
-            Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(term),
-            Term::Const(c) => c.args.iter().any(term),
-            Term::Arith(_, a, b) | Term::At(a, b) => term(a) || term(b),
-            Term::Neg(a) | Term::Abs(a) => term(a),
-            _ => false,
-        }
+    mentions_term(f, &|t| *t == Term::Maxstep)
+}
+
+/// True when a term of `f`, or a sub-term of one, satisfies `is`.
+fn mentions_term(f: &Formula, is: &impl Fn(&Term) -> bool) -> bool {
+    fn term(t: &Term, is: &impl Fn(&Term) -> bool) -> bool {
+        is(t)
+            || match t {
+                Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(|x| term(x, is)),
+                Term::Const(c) => c.args.iter().any(|x| term(x, is)),
+                Term::Arith(_, a, b) | Term::At(a, b) => term(a, is) || term(b, is),
+                Term::Neg(a) | Term::Abs(a) => term(a, is),
+                _ => false,
+            }
     }
     let mut found = false;
     walk(f, &mut |g| {
         found |= match g {
-            Formula::Cmp(_, a, b) => term(a) || term(b),
-            Formula::Atom(c, v) => c.args.iter().any(term) || term(v),
-            Formula::VarAtom { value, .. } => term(value),
-            Formula::Pred { args, .. } => args.iter().any(term),
-            Formula::InSort(t, _) => term(t),
+            Formula::Cmp(_, a, b) => term(a, is) || term(b, is),
+            Formula::Atom(c, v) => c.args.iter().any(|x| term(x, is)) || term(v, is),
+            Formula::VarAtom { value, .. } => term(value, is),
+            Formula::Pred { args, .. } => args.iter().any(|x| term(x, is)),
+            Formula::InSort(t, _) => term(t, is),
             _ => false,
         }
     });
