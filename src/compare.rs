@@ -102,6 +102,11 @@ pub enum CompareError {
     Solver(String, crate::solve::SolveError),
 }
 
+/// A history's actions, one list of atoms per step, as the decoder renders them.
+type Plan = Vec<Vec<String>>;
+/// A history's states, one list of atoms per state.
+type States = Vec<Vec<String>>;
+
 pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
     // A hand-written side takes its horizon from the C+ side's query unless one is given.
     let prepared_a = prepare(a, req)?;
@@ -129,7 +134,7 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
-    let first_missing = |x: &SideReport, ys: &BTreeSet<Vec<Vec<String>>>, yh: &BTreeSet<(Vec<Vec<String>>, Vec<Vec<String>>)>| {
+    let first_missing = |x: &SideReport, ys: &BTreeSet<Plan>, yh: &BTreeSet<(States, Plan)>| {
         if !decided || equivalent {
             return None;
         }

@@ -244,7 +244,7 @@ fn options_error(e: ClingoError, solver_args: &[String]) -> SolveError {
         let bare: Vec<String> = solver_args
             .iter()
             .enumerate()
-            .filter(|(i, a)| !a.starts_with('-') && !(*i > 0 && solver_args[i - 1].starts_with('-') && !solver_args[i - 1].contains('=')))
+            .filter(|(i, a)| !(a.starts_with('-') || *i > 0 && solver_args[i - 1].starts_with('-') && !solver_args[i - 1].contains('=')))
             .map(|(_, a)| format!("`{a}`"))
             .collect();
         if !bare.is_empty() {
