@@ -1137,6 +1137,11 @@ impl<'a> Checker<'a> {
             let ct = self.constant_term(c, sc)?;
             let dom = self.desc.constants[ct.id].domain;
             let v = self.term(v, Some(dom), sc)?;
+            // `c \= (k: d)` compares two values, as `(0: c) \= (k: d)` does: false when k is
+            // outside the history, where `d` has none (not the negation of `c = (k: d)`).
+            if op == BinOp::Neq && v.mentions(&|t| matches!(t, Term::At(..))) {
+                return Some(Formula::Cmp(Cmp::Neq, Term::Const(Box::new(ct)), v));
+            }
             let atom = Formula::Atom(ct, v);
             return Some(if op == BinOp::Eq { atom } else { Formula::Not(Box::new(atom)) });
         }

@@ -92,6 +92,20 @@ pub enum Term {
     Call(String, Vec<Term>),
 }
 
+impl Term {
+    /// True when this term, or a term inside it, satisfies `is`.
+    pub fn mentions(&self, is: &impl Fn(&Term) -> bool) -> bool {
+        is(self)
+            || match self {
+                Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(|x| x.mentions(is)),
+                Term::Const(c) => c.args.iter().any(|x| x.mentions(is)),
+                Term::Arith(_, a, b) | Term::At(a, b) => a.mentions(is) || b.mentions(is),
+                Term::Neg(a) | Term::Abs(a) => a.mentions(is),
+                Term::Var(_) | Term::Int(_) | Term::Maxstep => false,
+            }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ConstTerm {
     pub id: ConstId,

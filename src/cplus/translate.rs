@@ -1272,24 +1272,14 @@ fn mentions_maxstep(f: &Formula) -> bool {
 
 /// True when a term of `f`, or a sub-term of one, satisfies `is`.
 fn mentions_term(f: &Formula, is: &impl Fn(&Term) -> bool) -> bool {
-    fn term(t: &Term, is: &impl Fn(&Term) -> bool) -> bool {
-        is(t)
-            || match t {
-                Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(|x| term(x, is)),
-                Term::Const(c) => c.args.iter().any(|x| term(x, is)),
-                Term::Arith(_, a, b) | Term::At(a, b) => term(a, is) || term(b, is),
-                Term::Neg(a) | Term::Abs(a) => term(a, is),
-                _ => false,
-            }
-    }
     let mut found = false;
     walk(f, &mut |g| {
         found |= match g {
-            Formula::Cmp(_, a, b) => term(a, is) || term(b, is),
-            Formula::Atom(c, v) => c.args.iter().any(|x| term(x, is)) || term(v, is),
-            Formula::VarAtom { value, .. } => term(value, is),
-            Formula::Pred { args, .. } => args.iter().any(|x| term(x, is)),
-            Formula::InSort(t, _) => term(t, is),
+            Formula::Cmp(_, a, b) => a.mentions(is) || b.mentions(is),
+            Formula::Atom(c, v) => c.args.iter().any(|x| x.mentions(is)) || v.mentions(is),
+            Formula::VarAtom { value, .. } => value.mentions(is),
+            Formula::Pred { args, .. } => args.iter().any(|x| x.mentions(is)),
+            Formula::InSort(t, _) => t.mentions(is),
             _ => false,
         }
     });
