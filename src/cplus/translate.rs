@@ -633,7 +633,7 @@ impl Translator<'_> {
         let _ = writeln!(check, "% query {} at {}", q.label, self.sources.locate(q.span));
         for item in &q.items {
             for conjunct in conjuncts(&item.formula) {
-                let fixed_zero = only_at_zero_fluents(conjunct, self.desc);
+                let fixed_zero = only_at_zero_fluents(conjunct, self.desc) && !self.ranges_over_horizon(conjunct, &item.vars);
                 let (part, times) = if fixed_zero {
                     (Part::Base, Times { state: "0".into(), horizon: "0".into() })
                 } else {
@@ -671,6 +671,20 @@ impl Translator<'_> {
                 }
             }
         }
+    }
+
+    /// True when `f` has a variable over `step` or `astep`, free (one of the item's `vars`) or
+    /// quantified: their members depend on the horizon, and base knows only step 0.
+    fn ranges_over_horizon(&self, f: &Formula, vars: &[(String, Domain)]) -> bool {
+        let over_horizon = |d: &Domain| self.desc.sorts[d.sort].horizon.is_some();
+        let free = free_vars(f);
+        let mut found = vars.iter().any(|(v, d)| free.contains(v) && over_horizon(d));
+        walk(f, &mut |g| {
+            if let Formula::Quant { vars, .. } = g {
+                found |= vars.iter().any(|(_, d)| over_horizon(d));
+            }
+        });
+        found
     }
 
     // ------------------------------------------------------------------ formulas
