@@ -640,7 +640,7 @@ impl Translator<'_> {
         let _ = writeln!(check, "% query {} at {}", q.label, self.sources.locate(q.span));
         for item in &q.items {
             for conjunct in conjuncts(&item.formula) {
-                let fixed_zero = only_at_zero_fluents(conjunct, self.desc);
+                let fixed_zero = only_at_zero_fluents(conjunct, self.desc) && !self.ranges_over_horizon(conjunct, &item.vars);
                 let (part, times) = if fixed_zero {
                     (Part::Base, Times { state: "0".into(), horizon: "0".into() })
                 } else {
@@ -678,6 +678,20 @@ impl Translator<'_> {
                 }
             }
         }
+    }
+
+    /// True when `f` has a variable over `step` or `astep`, free (one of the item's `vars`) or
+    /// quantified: their members depend on the horizon, and base knows only step 0.
+    fn ranges_over_horizon(&self, f: &Formula, vars: &[(String, Domain)]) -> bool {
+        let over_horizon = |d: &Domain| self.desc.sorts[d.sort].horizon.is_some();
+        let free = free_vars(f);
+        let mut found = vars.iter().any(|(v, d)| free.contains(v) && over_horizon(d));
+        walk(f, &mut |g| {
+            if let Formula::Quant { vars, .. } = g {
+                found |= vars.iter().any(|(_, d)| over_horizon(d));
+            }
+        });
+        found
     }
 
     // ------------------------------------------------------------------ formulas
@@ -1261,35 +1275,32 @@ fn conjuncts(f: &Formula) -> Vec<&Formula> {
 }
 
 /// True for `0: F` where F mentions fluents and rigid constants only: such items hold for
-/// every horizon and can constrain the base part directly.
+/// every horizon and can constrain the base part directly. Not when F has a stamp of its own,
+/// a sub-formula `k: G` or a term `(k: c)`: base is grounded at horizon 0, where any later
+/// stamp is outside the history.
 fn only_at_zero_fluents(f: &Formula, desc: &Description) -> bool {
     let Formula::At(Term::Int(0), inner) = f else { return false };
     let mut ok = true;
     super::check::visit_atoms(inner, &mut |c| ok &= !desc.constants[c].is_action());
     let mut nested = false;
     walk(inner, &mut |g| nested |= matches!(g, Formula::At(..)));
-    ok && !nested && !mentions_maxstep(inner)
+    ok && !nested && !mentions_term(inner, &|t| matches!(t, Term::Maxstep | Term::At(..)))
 }
 
 fn mentions_maxstep(f: &Formula) -> bool {
-    fn term(t: &Term) -> bool {
-        match t {
-            Term::Maxstep => true,
-            Term::Obj(_, a) | Term::Call(_, a) => a.iter().any(term),
-            Term::Const(c) => c.args.iter().any(term),
-            Term::Arith(_, a, b) | Term::At(a, b) => term(a) || term(b),
-            Term::Neg(a) | Term::Abs(a) => term(a),
-            _ => false,
-        }
-    }
+    mentions_term(f, &|t| *t == Term::Maxstep)
+}
+
+/// True when a term of `f`, or a sub-term of one, satisfies `is`.
+fn mentions_term(f: &Formula, is: &impl Fn(&Term) -> bool) -> bool {
     let mut found = false;
     walk(f, &mut |g| {
         found |= match g {
-            Formula::Cmp(_, a, b) => term(a) || term(b),
-            Formula::Atom(c, v) => c.args.iter().any(term) || term(v),
-            Formula::VarAtom { value, .. } => term(value),
-            Formula::Pred { args, .. } => args.iter().any(term),
-            Formula::InSort(t, _) => term(t),
+            Formula::Cmp(_, a, b) => a.mentions(is) || b.mentions(is),
+            Formula::Atom(c, v) => c.args.iter().any(|x| x.mentions(is)) || v.mentions(is),
+            Formula::VarAtom { value, .. } => value.mentions(is),
+            Formula::Pred { args, .. } => args.iter().any(|x| x.mentions(is)),
+            Formula::InSort(t, _) => t.mentions(is),
             _ => false,
         }
     });
