@@ -137,3 +137,15 @@ fn bad_input_gives_clear_errors() {
     let missing = PlanRequest { scene: dir.join("nope.toml"), mode: Mode::None, plans: 1, maxstep: MaxStep::Exact(1), timeout: None, seed: 0, domain: None };
     assert!(plan(&missing).unwrap_err().contains("nope.toml"));
 }
+
+/// A run's status says what it found: NONE's only plan on instance 1 is refuted by the
+/// validator (an infeasible result), while FILT finds no plan perception accepts within one
+/// step (no plan).
+#[test]
+fn statuses_tell_infeasible_plans_from_no_plan() {
+    let cases = [(Mode::None, 8, "infeasible"), (Mode::Filt, 1, "no_plan"), (Mode::Repl, 1, "no_plan"), (Mode::Pre, 8, "feasible")];
+    for (mode, maxstep, status) in cases {
+        let r = run_upto("instance1", mode, 1, maxstep);
+        assert_eq!(r.status, status, "instance1 {mode} maxstep 0..{maxstep}: {r:?}");
+    }
+}

@@ -59,7 +59,9 @@ pub struct Times {
 pub struct PlanReport {
     pub scene: String,
     pub mode: String,
-    /// `feasible` (K feasible plans, or all there are in the range), `no_plan`, `timeout`.
+    /// `feasible` (K feasible plans, or all there are in the range), `infeasible` (NONE's plans,
+    /// all infeasible on the true geometry), `no_plan` (no plan in the range, or none that
+    /// perception accepts), `timeout`.
     pub status: String,
     pub plans: Vec<PlanOut>,
     pub feasible: usize,
@@ -170,12 +172,16 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
     }
     let feasible = plans.iter().filter(|p| p.feasible).count();
     let timed_out = answer.timed_out;
+    // NONE does not ask perception, so plans it found that the validator refutes are still its
+    // answer: an infeasible result, not the absence of a plan.
     let status = if timed_out {
         "timeout"
-    } else if feasible == 0 {
-        "no_plan"
-    } else {
+    } else if feasible > 0 {
         "feasible"
+    } else if req.mode == Mode::None && !plans.is_empty() {
+        "infeasible"
+    } else {
+        "no_plan"
     };
     let p = perception.0.borrow();
     let t = p.timings;
