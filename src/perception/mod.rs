@@ -6,6 +6,7 @@ pub mod error;
 pub mod geometry;
 pub mod models;
 pub mod scene;
+pub mod site;
 
 pub use error::{PerceptionError, Result};
 pub use geometry::{Cell, Grid, Orientation};

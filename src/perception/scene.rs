@@ -11,6 +11,7 @@
 use super::error::{PerceptionError, Result, toml_error};
 use super::geometry::{Cell, Grid, Orientation};
 use super::models::{ModelDb, tight_aabb};
+use super::site::{Site, offset};
 use parry3d::math::{Pose, Vec3};
 use parry3d::query;
 use rand::{Rng, SeedableRng};
@@ -78,6 +79,13 @@ impl Camera {
         let rot = parry3d::math::Rot3::from_mat3(&parry3d::math::Mat3::from_cols(right, down, forward));
         Pose::from_parts(eye, rot)
     }
+}
+
+/// A validation result; an error names the part of the scene at fault.
+type Checked<T> = std::result::Result<T, (Site, PerceptionError)>;
+
+fn bad<T>(site: Site, problem: impl Into<String>) -> Checked<T> {
+    Err((site, PerceptionError::invalid(problem)))
 }
 
 /// How far (m) an object's footprint may reach past its cell's edges: float slack only.
@@ -167,7 +175,13 @@ impl Scene {
     pub fn load(path: &Path, db: &ModelDb) -> Result<(Scene, Vec<Placed>)> {
         let text = super::error::read_text(path)?;
         let scene: Scene = toml::from_str(&text).map_err(|e| toml_error(path, &text, &e))?;
-        let placed = scene.validate(db).map_err(|e| e.in_file(path))?;
+        let placed = scene.validate_at(db).map_err(|(site, e)| match offset(&text, site) {
+            Some(at) => {
+                let (line, column) = super::error::line_column(&text, at);
+                PerceptionError::at(path, line, column, e.to_string())
+            }
+            None => e.in_file(path),
+        })?;
         Ok((scene, placed))
     }
 
@@ -177,21 +191,29 @@ impl Scene {
 
     /// Resolve models, cells and stacks into true poses and reject impossible scenes.
     pub fn validate(&self, db: &ModelDb) -> Result<Vec<Placed>> {
-        if !(1..=MAX_CELLS).contains(&self.grid.cols) || !(1..=MAX_CELLS).contains(&self.grid.rows) || !self.grid.cell.is_finite() || self.grid.cell <= 0.0 {
-            return Err(PerceptionError::invalid(format!("grid needs 1 ≤ cols, rows ≤ {MAX_CELLS} and a finite cell > 0")));
+        self.validate_at(db).map_err(|(_, e)| e)
+    }
+
+    /// `validate`, naming the part of the scene at fault, so that `load` can locate it.
+    fn validate_at(&self, db: &ModelDb) -> Checked<Vec<Placed>> {
+        let cols_ok = (1..=MAX_CELLS).contains(&self.grid.cols);
+        let rows_ok = (1..=MAX_CELLS).contains(&self.grid.rows);
+        if !cols_ok || !rows_ok || !self.grid.cell.is_finite() || self.grid.cell <= 0.0 {
+            let key = if !cols_ok { "cols" } else if !rows_ok { "rows" } else { "cell" };
+            return bad(Site::Grid(key), format!("grid needs 1 ≤ cols, rows ≤ {MAX_CELLS} and a finite cell > 0"));
         }
         if !self.table.iter().all(|v| v.is_finite() && *v > 0.0) {
-            return Err(PerceptionError::invalid("table needs a finite positive size [x, y]"));
+            return bad(Site::Table, "table needs a finite positive size [x, y]");
         }
         if let Some(camera) = &self.camera {
-            camera.check()?;
+            camera.check().map_err(|e| (Site::Camera, e))?;
         }
         let mut placed: Vec<Placed> = Vec::with_capacity(self.objects.len());
         // Supports must come first; resolve in dependency order, at most n passes.
         let mut pending: Vec<&ObjectSpec> = self.objects.iter().collect();
-        for spec in &self.objects {
-            if self.objects.iter().filter(|o| o.name == spec.name).count() > 1 {
-                return Err(PerceptionError::invalid(format!("object `{}` is defined twice", spec.name)));
+        for (k, spec) in self.objects.iter().enumerate() {
+            if self.objects[..k].iter().any(|o| o.name == spec.name) {
+                return bad(Site::Object(k, "name"), format!("object `{}` is defined twice", spec.name));
             }
         }
         while !pending.is_empty() {
@@ -205,7 +227,7 @@ impl Scene {
             }
             if rest.len() == before {
                 let names: Vec<&str> = rest.iter().map(|s| s.name.as_str()).collect();
-                return Err(PerceptionError::invalid(format!("objects {} are stacked on unknown objects or in a cycle", names.join(", "))));
+                return bad(Site::Object(self.index(rest[0]), "on"), format!("objects {} are stacked on unknown objects or in a cycle", names.join(", ")));
             }
             pending = rest;
         }
@@ -214,11 +236,11 @@ impl Scene {
         self.check_overlaps(db, &placed)?;
         for (k, name) in self.task.objects.iter().enumerate() {
             if !placed.iter().any(|p| &p.name == name) {
-                return Err(PerceptionError::invalid(format!("task object obj{} = `{name}` is not in the scene", k + 1)));
+                return bad(Site::TaskObject(k), format!("task object obj{} = `{name}` is not in the scene", k + 1));
             }
             // One object cannot be two task objects: perception finds it once, under one name.
             if let Some(first) = self.task.objects[..k].iter().position(|n| n == name) {
-                return Err(PerceptionError::invalid(format!("task objects obj{} and obj{} are both `{name}`", first + 1, k + 1)));
+                return bad(Site::TaskObject(k), format!("task objects obj{} and obj{} are both `{name}`", first + 1, k + 1));
             }
         }
         self.check_goals()?;
@@ -227,26 +249,26 @@ impl Scene {
 
     /// Goals name task objects (obj1…), say exactly one of `cell` and `on`, and every chain
     /// of `on` ends at a cell.
-    fn check_goals(&self) -> Result<()> {
+    fn check_goals(&self) -> Checked<()> {
         let is_task_name = |n: &str| n.strip_prefix("obj").and_then(|k| k.parse::<usize>().ok()).is_some_and(|k| (1..=self.task.objects.len()).contains(&k));
         for (k, g) in self.task.goal.iter().enumerate() {
-            let at = |problem: String| PerceptionError::invalid(format!("task goal {} (`{}`): {problem}", k + 1, g.object));
+            let at = |key: &'static str, problem: String| (Site::Goal(k, key), PerceptionError::invalid(format!("task goal {} (`{}`): {problem}", k + 1, g.object)));
             if !is_task_name(&g.object) {
-                return Err(at(format!("goals name task objects obj1…obj{}", self.task.objects.len())));
+                return Err(at("object", format!("goals name task objects obj1…obj{}", self.task.objects.len())));
             }
             match (&g.cell, &g.on) {
                 (Some(c), None) => {
-                    self.grid.check(*c).map_err(|e| at(e.to_string()))?;
+                    self.grid.check(*c).map_err(|e| at("cell", e.to_string()))?;
                 }
                 (None, Some(on)) if is_task_name(on) && on != &g.object => {}
-                (None, Some(on)) => return Err(at(format!("`on = \"{on}\"` must name another task object"))),
-                _ => return Err(at("needs exactly one of `cell` and `on`".into())),
+                (None, Some(on)) => return Err(at("on", format!("`on = \"{on}\"` must name another task object"))),
+                _ => return Err(at("object", "needs exactly one of `cell` and `on`".into())),
             }
-            if self.task.goal.iter().filter(|h| h.object == g.object).count() > 1 {
-                return Err(at("the object has more than one goal".into()));
+            if self.task.goal[..k].iter().any(|h| h.object == g.object) {
+                return Err(at("object", "the object has more than one goal".into()));
             }
             if self.goal_cell(&g.object).is_none() {
-                return Err(at("its `on` chain is a cycle".into()));
+                return Err(at("on", "its `on` chain is a cycle".into()));
             }
         }
         Ok(())
@@ -271,19 +293,25 @@ impl Scene {
         None
     }
 
-    fn place(&self, spec: &ObjectSpec, db: &ModelDb, placed: &[Placed]) -> Result<Option<Placed>> {
-        let model_index = db.index(&spec.model).map_err(|e| PerceptionError::invalid(format!("object `{}`: {e}", spec.name)))?;
+    /// The position of an object in the file (names are unique once `validate_at` checked them).
+    fn index(&self, spec: &ObjectSpec) -> usize {
+        self.objects.iter().position(|o| o.name == spec.name).unwrap_or(0)
+    }
+
+    fn place(&self, spec: &ObjectSpec, db: &ModelDb, placed: &[Placed]) -> Checked<Option<Placed>> {
+        let k = self.index(spec);
+        let model_index = db.index(&spec.model).map_err(|e| (Site::Object(k, "model"), PerceptionError::invalid(format!("object `{}`: {e}", spec.name))))?;
         let model = &db.models[model_index];
         let [dx, dy, yaw_deg] = spec.jitter;
         if spec.jitter.iter().any(|v| !v.is_finite()) {
-            return Err(PerceptionError::invalid(format!("object `{}`: jitter must be finite", spec.name)));
+            return bad(Site::Object(k, "jitter"), format!("object `{}`: jitter must be finite", spec.name));
         }
         let (cell, base, on, support_xy) = match (&spec.on, spec.cell) {
             (Some(_), Some(_)) | (None, None) => {
-                return Err(PerceptionError::invalid(format!("object `{}` needs exactly one of `cell` and `on`", spec.name)));
+                return bad(Site::Object(k, "on"), format!("object `{}` needs exactly one of `cell` and `on`", spec.name));
             }
             (None, Some(cell)) => {
-                let cell = self.grid.check(cell).map_err(|e| PerceptionError::invalid(format!("object `{}`: {e}", spec.name)))?;
+                let cell = self.grid.check(cell).map_err(|e| (Site::Object(k, "cell"), PerceptionError::invalid(format!("object `{}`: {e}", spec.name))))?;
                 let c = self.grid.centre(cell);
                 (cell, 0.0, None, [c.x, c.y])
             }
@@ -298,7 +326,7 @@ impl Scene {
             }
         };
         let pose = model.pose(spec.orientation, yaw_deg.to_radians(), [support_xy[0] + dx, support_xy[1] + dy], base);
-        self.check_in_cell(spec, cell, &tight_aabb(&model.shape, &pose))?;
+        self.check_in_cell(spec, cell, &tight_aabb(&model.shape, &pose)).map_err(|e| (Site::Object(k, "jitter"), e))?;
         Ok(Some(Placed { name: spec.name.clone(), model: model_index, pose, cell, orientation: spec.orientation, on }))
     }
 
@@ -331,15 +359,17 @@ impl Scene {
         Ok(())
     }
 
-    fn check_overlaps(&self, db: &ModelDb, placed: &[Placed]) -> Result<()> {
+    /// `placed` is in the file's order; an overlap is reported at the later object.
+    fn check_overlaps(&self, db: &ModelDb, placed: &[Placed]) -> Checked<()> {
         // Resting and stacked objects touch; only penetration deeper than this is an overlap.
         const TOUCH: f32 = 1e-4;
         for (a, pa) in placed.iter().enumerate() {
-            for pb in &placed[a + 1..] {
+            for (b, pb) in placed.iter().enumerate().skip(a + 1) {
                 let (sa, sb) = (&db.models[pa.model].shape, &db.models[pb.model].shape);
                 let contact = query::contact(&pa.pose, sa.as_ref(), &pb.pose, sb.as_ref(), 0.0).ok().flatten();
                 if contact.is_some_and(|c| c.dist < -TOUCH) {
-                    return Err(PerceptionError::invalid(format!("objects `{}` and `{}` overlap", pa.name, pb.name)));
+                    let key = if self.objects[b].on.is_some() { "on" } else { "cell" };
+                    return bad(Site::Object(b, key), format!("objects `{}` and `{}` overlap", pa.name, pb.name));
                 }
             }
         }
