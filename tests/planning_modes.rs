@@ -149,3 +149,24 @@ fn statuses_tell_infeasible_plans_from_no_plan() {
         assert_eq!(r.status, status, "instance1 {mode} maxstep 0..{maxstep}: {r:?}");
     }
 }
+
+/// PRE's plans are replayed against perception, so its count of infeasible plans is measured:
+/// with a domain that forgets the reach laws, PRE's first plan on instance 1 picks the nut past
+/// the bolt that blocks it, and is reported infeasible (before, every PRE plan counted as
+/// feasible, and the claim "PRE reports no infeasible plans" could not fail).
+#[test]
+fn pre_counts_the_plans_perception_refutes() {
+    let domain = causeway::planning::run::DOMAIN;
+    let laws = ["nonexecutable move(O,L,R) if pick_blocked(O).", "nonexecutable move(O,C,R) if place_blocked(O,C,R)."];
+    assert!(laws.iter().all(|l| domain.contains(l)), "the reach laws moved");
+    let blind = laws.iter().fold(domain.to_string(), |d, l| d.replace(l, ""));
+    let path = std::env::temp_dir().join(format!("causeway-no-reach-{}.cp", std::process::id()));
+    std::fs::write(&path, blind).unwrap();
+    let req = |domain: Option<PathBuf>| PlanRequest { scene: PathBuf::from("scenes/instance1.toml"), mode: Mode::Pre, plans: 1, maxstep: MaxStep::Range(0, Some(8)), timeout: None, seed: 0, domain };
+    let r = plan(&req(Some(path.clone()))).unwrap();
+    std::fs::remove_file(&path).ok();
+    assert_eq!((r.feasible, r.infeasible, r.plans.len()), (0, 1, 1), "{r:?}");
+    assert!(!r.plans[0].valid, "{r:?}");
+    let r = plan(&req(None)).unwrap();
+    assert_eq!((r.feasible, r.infeasible), (1, 0), "{r:?}");
+}

@@ -2,8 +2,9 @@
 //! problem, plan in the chosen mode, validate every plan on the true geometry, and report the
 //! counts and times the experiments compare.
 
-use super::modes::{Checker, Collect, Judged, Mode, PrefixCheck, SharedPerception};
-use super::plan::Plan;
+use super::modes::{Checker, Collect, Judged, Mode, PrefixCheck, SharedPerception, asker};
+use super::plan::{Plan, State};
+use super::replay::{Ask, replay};
 use super::problem::Problem;
 use super::validate::Validator;
 use crate::cplus::check::CheckOptions;
@@ -143,7 +144,8 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
             let oracle = req.mode.grounds_externals().then(|| calls.clone());
             let mut hook = Collect { wanted: req.plans };
             let a = search(&desc, &program, &opts, oracle, &mut hook as &mut dyn Search).map_err(|e| e.to_string())?;
-            let judged = a.models.iter().map(|h| Ok(Judged { plan: Plan::from_actions(&h.actions)?, feasible: true })).collect::<Result<Vec<_>, String>>()?;
+            let mut ask = asker(&calls);
+            let judged = a.models.iter().map(|h| pre_judged(req.mode, &problem.initial, Plan::from_actions(&h.actions)?, &mut ask)).collect::<Result<Vec<_>, String>>()?;
             (a, judged, 0)
         }
         Mode::Filt | Mode::Repl | Mode::Check => {
@@ -208,6 +210,15 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
         },
         peak_rss_mb: peak_rss_mb(),
     })
+}
+
+/// PRE's plans are replayed against perception as FILT's are (through the same cache, so
+/// every answer is one grounding already asked for): its claim of never yielding an infeasible
+/// plan is then measured, and an encoding whose external laws miss a check shows in the
+/// count. NONE has no perception to ask; the validator judges its plans.
+fn pre_judged(mode: Mode, initial: &State, plan: Plan, ask: &mut Ask) -> Result<Judged, String> {
+    let feasible = mode == Mode::None || replay(initial, &plan, ask).map_err(|e| format!("perception failure: {e}"))?.0.is_none();
+    Ok(Judged { plan, feasible })
 }
 
 fn write(path: &Path, text: &str) -> Result<PathBuf, String> {
