@@ -170,3 +170,19 @@ fn pre_counts_the_plans_perception_refutes() {
     let r = plan(&req(None)).unwrap();
     assert_eq!((r.feasible, r.infeasible), (1, 0), "{r:?}");
 }
+
+/// A goal that already holds: every mode's first plan is the empty one, and asking for a
+/// second plan goes on to length 1 (REPL, which blocks each accepted plan by its moves when it
+/// replans, wrote the empty plan's block as `:- , query(0), …`, which clingo cannot parse).
+#[test]
+fn a_goal_that_already_holds_is_planned_by_every_mode() {
+    for mode in Mode::ALL {
+        let req = PlanRequest { scene: PathBuf::from("tests/data/goal_already_holds.toml"), mode, plans: 2, maxstep: MaxStep::Range(0, Some(1)), timeout: None, seed: 0, domain: None };
+        let r = plan(&req).unwrap_or_else(|e| panic!("{mode}: {e}"));
+        assert!(r.plans[0].actions.is_empty() && r.plans[0].feasible && r.plans[0].valid, "{mode}: {r:?}");
+        // NONE takes the planner's first two plans as they come; the others want two feasible.
+        let feasible = if mode == Mode::None { r.plans.len() } else { r.feasible };
+        assert_eq!(feasible, 2, "{mode}: {r:?}");
+        assert!(r.plans[1..].iter().all(|p| p.actions.len() == 1), "{mode}: {r:?}");
+    }
+}

@@ -149,10 +149,12 @@ impl Search for Checker {
         self.judged.push(Judged { plan, feasible });
         match (violation, self.mode) {
             (None, Mode::Repl) => {
-                let body: Vec<String> = actions.iter().map(|(a, k)| format!("o({a},true,{k})")).collect();
-                // Only at this length: query(n) is true only while length n is solved.
+                // Only at this length: query(n) is true only while length n is solved. The
+                // empty plan (a goal that already holds) has no moves to name.
                 let n = actions.len();
-                self.accepted_blocks.push(format!(":- {}, query({n}), t = {n}.", body.join(", ")));
+                let mut body: Vec<String> = actions.iter().map(|(a, k)| format!("o({a},true,{k})")).collect();
+                body.extend([format!("query({n})"), format!("t = {n}")]);
+                self.accepted_blocks.push(format!(":- {}.", body.join(", ")));
                 Verdict::Accept
             }
             (None, _) => Verdict::Accept,
