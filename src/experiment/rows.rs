@@ -45,10 +45,25 @@ pub fn read(path: &Path) -> Result<Vec<Value>, String> {
     Ok(rows)
 }
 
-/// Append one row and flush it to disk.
+/// Append one row and flush it to disk. A file cut inside its last line (a run killed while
+/// writing) gets a line end first: the row would otherwise join the broken line, which `read`
+/// skips, and a finished run would be lost from this experiment's table.
 pub fn append(path: &Path, row: &Value) -> Result<(), String> {
-    let mut f = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    writeln!(f, "{row}").and_then(|_| f.sync_data()).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    let mut f = std::fs::OpenOptions::new().create(true).read(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let lead = if ends_a_line(&mut f).map_err(|e| format!("cannot read {}: {e}", path.display()))? { "" } else { "\n" };
+    writeln!(f, "{lead}{row}").and_then(|_| f.sync_data()).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+/// Is the file empty or does it end with a line end?
+fn ends_a_line(f: &mut std::fs::File) -> std::io::Result<bool> {
+    use std::io::{Read, Seek, SeekFrom};
+    if f.metadata()?.len() == 0 {
+        return Ok(true);
+    }
+    f.seek(SeekFrom::End(-1))?;
+    let mut last = [0u8];
+    f.read_exact(&mut last)?;
+    Ok(last[0] == b'\n')
 }
 
 /// A run that failed (status `error`): not a result, so resuming runs it again.
@@ -130,6 +145,19 @@ mod tests {
         let row = json!({"scene":"s","mode":"none","target":1,"run":0,"status":"feasible"});
         std::fs::write(&f, [format!("{row}\n").as_bytes(), b"{\"scene\":\"caf\xc3"].concat()).unwrap();
         assert_eq!(read(&f).unwrap(), vec![row]);
+        std::fs::remove_file(&f).ok();
+    }
+
+    #[test]
+    fn a_row_appended_after_a_cut_line_starts_a_line_of_its_own() {
+        let f = std::env::temp_dir().join(format!("causeway-append-{}.jsonl", std::process::id()));
+        let row = json!({"scene":"s","mode":"none","target":1,"run":0,"status":"feasible"});
+        for cut in ["{\"scene\":\"s\",\"mo", ""] {
+            std::fs::write(&f, cut).unwrap();
+            append(&f, &row).unwrap();
+            append(&f, &row).unwrap();
+            assert_eq!(read(&f).unwrap(), vec![row.clone(), row.clone()], "after {cut:?}");
+        }
         std::fs::remove_file(&f).ok();
     }
 
