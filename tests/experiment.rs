@@ -138,12 +138,21 @@ fn failed_runs_exit_1_and_are_retried_on_resume() {
 fn usage_errors_exit_2_before_anything_runs() {
     let root = scratch("usage");
     let out = root.join("out");
-    for (extra, says) in [(["--modes", "bogus"], "unknown mode `bogus`"), (["--maxstep", "x"], "bad --maxstep `x`"), (["--shard", "0/3"], "bad --shard `0/3`")] {
+    let cases = [
+        (["--modes", "bogus"], "unknown mode `bogus`"),
+        (["--maxstep", "x"], "bad --maxstep `x`"),
+        (["--shard", "0/3"], "bad --shard `0/3`"),
+        (["--plans", "0"], "--plans: each value is a number of feasible plans to reach, at least 1"),
+    ];
+    for (extra, says) in cases {
         let (code, _, err) = tiny(Path::new("scenes/instance2.toml"), &out, &extra);
         assert_eq!(code, 2, "{extra:?}: {err}");
         assert!(err.contains(says), "{err}");
         assert!(!out.exists(), "{extra:?} wrote {}", out.display());
     }
+    let (code, _, err) = causeway(&["experiment", "--scenes", "scenes/instance2.toml", "--modes", "none", "--runs", "0", "--out", out.to_str().unwrap()]);
+    assert_eq!((code, err.trim()), (2, "error: --runs must be at least 1"));
+    assert!(!out.exists(), "--runs 0 wrote {}", out.display());
     for (extra, says) in [(["--maxstep", "5..2"], "the range is empty"), (["--mode", "bogus"], "unknown mode `bogus`"), (["--maxstep", "x"], "bad --maxstep `x`")] {
         let mut args = vec!["plan", "scenes/instance2.toml"];
         args.extend(extra);

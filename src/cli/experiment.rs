@@ -120,6 +120,14 @@ fn create(dir: &Path) -> Result<(), String> {
 /// wrong command line is a usage error at once rather than a grid of failed runs.
 fn options(g: &GridArgs) -> Result<(runner::RunnerOptions, Option<(usize, usize)>), Failure> {
     crate::cli::solve::parse_maxstep(&g.maxstep).map_err(Failure::Usage)?;
+    // `plan --plans 0` means every plan of the shortest length: no K a table and its claims
+    // can be about ("FILT finishes" would hold for any run). No runs is no experiment.
+    if g.plans.contains(&0) {
+        return Err(Failure::Usage("--plans: each value is a number of feasible plans to reach, at least 1".into()));
+    }
+    if g.runs == 0 {
+        return Err(Failure::Usage("--runs must be at least 1".into()));
+    }
     for m in &g.modes {
         m.parse::<Mode>().map_err(|e| Failure::Usage(format!("--modes: {e}")))?;
     }

@@ -23,7 +23,7 @@ pub struct PlanArgs {
     /// none, pre, pre-lazy, filt, repl or check.
     #[arg(long, default_value = "pre")]
     pub mode: String,
-    /// Feasible plans wanted.
+    /// Feasible plans wanted; 0: every feasible plan of the shortest length that has one.
     #[arg(long, default_value_t = 1)]
     pub plans: usize,
     /// Plan lengths to try, shortest first: `N`, `A..B` or `A..infinity`.
