@@ -480,3 +480,14 @@ fn an_asp_file_given_to_solve_is_named_as_asp() {
     assert_eq!(code, 1);
     assert!(err.contains("this is read as C+; a hand-written ASP encoding (.lp) runs with `causeway compare`"), "{err}");
 }
+
+#[test]
+fn perceive_refuses_a_seed_beside_a_captured_cloud() {
+    let (code, _, err) = causeway(&["perceive", "scenes/instance1.toml", "--cloud", "tests/data/clouds/zero.ply", "--seed", "3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--seed") && err.contains("--cloud"), "{err}");
+    // Without --seed the cloud is read (and this one has no valid points).
+    let (code, _, err) = causeway(&["perceive", "scenes/instance1.toml", "--cloud", "tests/data/clouds/zero.ply"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("zero.ply"), "{err}");
+}

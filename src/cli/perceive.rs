@@ -29,7 +29,9 @@ pub struct PerceiveArgs {
     /// Recognise every object (one perception query each).
     #[arg(long)]
     pub recognize: bool,
-    #[arg(long, default_value_t = 0)]
+    /// Seed of the simulated frame; refused beside --cloud, which is not simulated, rather
+    /// than ignored.
+    #[arg(long, default_value_t = 0, conflicts_with = "cloud")]
     pub seed: u64,
     #[arg(long, value_enum, default_value = "text")]
     pub format: Format,
