@@ -498,3 +498,14 @@ fn a_translation_or_query_chosen_for_hand_written_sides_is_a_usage_error() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--query 7 names a query of a C+ side"), "{err}");
 }
+
+#[test]
+fn perceive_refuses_a_seed_beside_a_captured_cloud() {
+    let (code, _, err) = causeway(&["perceive", "scenes/instance1.toml", "--cloud", "tests/data/clouds/zero.ply", "--seed", "3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--seed") && err.contains("--cloud"), "{err}");
+    // Without --seed the cloud is read (and this one has no valid points).
+    let (code, _, err) = causeway(&["perceive", "scenes/instance1.toml", "--cloud", "tests/data/clouds/zero.ply"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("zero.ply"), "{err}");
+}

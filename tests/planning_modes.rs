@@ -137,3 +137,52 @@ fn bad_input_gives_clear_errors() {
     let missing = PlanRequest { scene: dir.join("nope.toml"), mode: Mode::None, plans: 1, maxstep: MaxStep::Exact(1), timeout: None, seed: 0, domain: None };
     assert!(plan(&missing).unwrap_err().contains("nope.toml"));
 }
+
+/// A run's status says what it found: NONE's only plan on instance 1 is refuted by the
+/// validator (an infeasible result), while FILT finds no plan perception accepts within one
+/// step (no plan).
+#[test]
+fn statuses_tell_infeasible_plans_from_no_plan() {
+    let cases = [(Mode::None, 8, "infeasible"), (Mode::Filt, 1, "no_plan"), (Mode::Repl, 1, "no_plan"), (Mode::Pre, 8, "feasible")];
+    for (mode, maxstep, status) in cases {
+        let r = run_upto("instance1", mode, 1, maxstep);
+        assert_eq!(r.status, status, "instance1 {mode} maxstep 0..{maxstep}: {r:?}");
+    }
+}
+
+/// PRE's plans are replayed against perception, so its count of infeasible plans is measured:
+/// with a domain that forgets the reach laws, PRE's first plan on instance 1 picks the nut past
+/// the bolt that blocks it, and is reported infeasible (before, every PRE plan counted as
+/// feasible, and the claim "PRE reports no infeasible plans" could not fail).
+#[test]
+fn pre_counts_the_plans_perception_refutes() {
+    let domain = causeway::planning::run::DOMAIN;
+    let laws = ["nonexecutable move(O,L,R) if pick_blocked(O).", "nonexecutable move(O,C,R) if place_blocked(O,C,R)."];
+    assert!(laws.iter().all(|l| domain.contains(l)), "the reach laws moved");
+    let blind = laws.iter().fold(domain.to_string(), |d, l| d.replace(l, ""));
+    let path = std::env::temp_dir().join(format!("causeway-no-reach-{}.cp", std::process::id()));
+    std::fs::write(&path, blind).unwrap();
+    let req = |domain: Option<PathBuf>| PlanRequest { scene: PathBuf::from("scenes/instance1.toml"), mode: Mode::Pre, plans: 1, maxstep: MaxStep::Range(0, Some(8)), timeout: None, seed: 0, domain };
+    let r = plan(&req(Some(path.clone()))).unwrap();
+    std::fs::remove_file(&path).ok();
+    assert_eq!((r.feasible, r.infeasible, r.plans.len()), (0, 1, 1), "{r:?}");
+    assert!(!r.plans[0].valid, "{r:?}");
+    let r = plan(&req(None)).unwrap();
+    assert_eq!((r.feasible, r.infeasible), (1, 0), "{r:?}");
+}
+
+/// A goal that already holds: every mode's first plan is the empty one, and asking for a
+/// second plan goes on to length 1 (REPL, which blocks each accepted plan by its moves when it
+/// replans, wrote the empty plan's block as `:- , query(0), …`, which clingo cannot parse).
+#[test]
+fn a_goal_that_already_holds_is_planned_by_every_mode() {
+    for mode in Mode::ALL {
+        let req = PlanRequest { scene: PathBuf::from("tests/data/goal_already_holds.toml"), mode, plans: 2, maxstep: MaxStep::Range(0, Some(1)), timeout: None, seed: 0, domain: None };
+        let r = plan(&req).unwrap_or_else(|e| panic!("{mode}: {e}"));
+        assert!(r.plans[0].actions.is_empty() && r.plans[0].feasible && r.plans[0].valid, "{mode}: {r:?}");
+        // NONE takes the planner's first two plans as they come; the others want two feasible.
+        let feasible = if mode == Mode::None { r.plans.len() } else { r.feasible };
+        assert_eq!(feasible, 2, "{mode}: {r:?}");
+        assert!(r.plans[1..].iter().all(|p| p.actions.len() == 1), "{mode}: {r:?}");
+    }
+}
