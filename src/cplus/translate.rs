@@ -640,7 +640,8 @@ impl Translator<'_> {
         let _ = writeln!(check, "% query {} at {}", q.label, self.sources.locate(q.span));
         for item in &q.items {
             for conjunct in conjuncts(&item.formula) {
-                let fixed_zero = only_at_zero_fluents(conjunct, self.desc) && !self.ranges_over_horizon(conjunct, &item.vars);
+                self.var_doms = item.vars.iter().cloned().collect();
+                let fixed_zero = only_at_zero_fluents(conjunct, self.desc) && !self.ranges_over_horizon(conjunct);
                 let (part, times) = if fixed_zero {
                     (Part::Base, Times { state: "0".into(), horizon: "0".into() })
                 } else {
@@ -662,7 +663,6 @@ impl Translator<'_> {
                 };
                 let mut out = Out { rules: Vec::new(), part };
                 let mut body = if part == Part::Check { vec!["query(§)".to_string()] } else { Vec::new() };
-                self.var_doms = item.vars.iter().cloned().collect();
                 self.compile(conjunct, false, Mode::Plain, &times, &mut body, &mut out);
                 let body = self.complete(body);
                 let target = if part == Part::Base { &mut *base } else { &mut *check };
@@ -680,12 +680,11 @@ impl Translator<'_> {
         }
     }
 
-    /// True when `f` has a variable over `step` or `astep`, free (one of the item's `vars`) or
-    /// quantified: their members depend on the horizon, and base knows only step 0.
-    fn ranges_over_horizon(&self, f: &Formula, vars: &[(String, Domain)]) -> bool {
+    /// True when `f` has a variable over `step` or `astep`, free or quantified: their members
+    /// depend on the horizon, and base knows only step 0.
+    fn ranges_over_horizon(&self, f: &Formula) -> bool {
         let over_horizon = |d: &Domain| self.desc.sorts[d.sort].horizon.is_some();
-        let free = free_vars(f);
-        let mut found = vars.iter().any(|(v, d)| free.contains(v) && over_horizon(d));
+        let mut found = free_vars(f).iter().any(|v| self.var_doms.get(v).is_some_and(over_horizon));
         walk(f, &mut |g| {
             if let Formula::Quant { vars, .. } = g {
                 found |= vars.iter().any(|(_, d)| over_horizon(d));
@@ -938,13 +937,13 @@ impl Translator<'_> {
         if args.is_empty() { format!("aux{id}") } else { format!("aux{id}({})", args.join(",")) }
     }
 
-    /// True when `f` mentions no fluent or action and no horizon: its truth is the same at
-    /// every step.
+    /// True when `f` mentions no fluent or action and no horizon, and has no variable over
+    /// the steps: its truth is the same at every step.
     fn is_timeless(&self, f: &Formula) -> bool {
         let mut timed = false;
         super::check::visit_atoms(f, &mut |c| timed |= !self.desc.constants[c].is_rigid());
         walk(f, &mut |g| timed |= matches!(g, Formula::At(..)));
-        !timed && !mentions_maxstep(f)
+        !timed && !mentions_maxstep(f) && !self.ranges_over_horizon(f)
     }
 
     /// `not not A` where the condition `A` could depend on the head in the same state
