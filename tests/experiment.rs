@@ -198,3 +198,16 @@ fn an_unwritable_output_exits_1_after_the_files_are_written() {
     }
     let _ = std::fs::remove_dir_all(&root);
 }
+
+#[test]
+fn every_target_gets_a_figure() {
+    let root = scratch("figures");
+    let out = root.join("out");
+    let (code, _, err) = tiny(Path::new("scenes/instance2.toml"), &out, &["--plans", "2,3"]);
+    assert_eq!(code, 0, "{err}");
+    for (f, title) in [("figure3.svg", "Figure 3: time to the first feasible plan"), ("figure4.svg", "Figure 4: time to 2 feasible plans"), ("figure5.svg", "Figure 5: time to 3 feasible plans")] {
+        let svg = std::fs::read_to_string(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert!(svg.contains(title), "{f} lacks `{title}`");
+    }
+    let _ = std::fs::remove_dir_all(&root);
+}

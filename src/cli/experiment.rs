@@ -209,8 +209,11 @@ fn report(rows: &[Value], out: &Path) -> Result<(), Failure> {
     write("table.md", &format!("{md}{checks}"))?;
     write("table.csv", &table::csv(&cells))?;
     let targets: Vec<usize> = cells.keys().map(|k| k.0).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
-    for (k, t) in targets.iter().enumerate().take(2) {
-        let title = if *t == 1 { "Figure 3: time to the first feasible plan".to_string() } else { format!("Figure 4: time to {t} feasible plans") };
+    // One figure per target, numbered on from the paper's Figures 3 and 4 (a third target,
+    // `--plans 1,10,100`, was drawn nowhere).
+    for (k, t) in targets.iter().enumerate() {
+        let what = if *t == 1 { "the first feasible plan".to_string() } else { format!("{t} feasible plans") };
+        let title = format!("Figure {}: time to {what}", 3 + k);
         let file = out.join(format!("figure{}.svg", 3 + k));
         figures::bars(&cells, *t, "time", &title, &file)?;
         eprintln!("wrote {}", file.display());
