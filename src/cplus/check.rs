@@ -440,6 +440,7 @@ impl<'a> Checker<'a> {
             }
             return;
         }
+        self.empty_values(sig, kind, domain, &args);
         let boolean_sort = self.sort_ids["boolean"];
         self.desc.constants.push(Constant {
             name: sig.name.clone(),
@@ -450,6 +451,19 @@ impl<'a> Checker<'a> {
             span: sig.span,
         });
         self.const_ids.insert(key, self.desc.constants.len() - 1);
+    }
+
+    /// A constant with instances but no value to take leaves no state (or, for an action, no
+    /// transition): every query of any length (beyond 0) is unsatisfiable, with nothing to say why.
+    fn empty_values(&mut self, sig: &syntax::Signature, kind: ConstKind, domain: Domain, args: &[Domain]) {
+        let empty = |d: &Domain| !d.none && self.desc.sorts[d.sort].horizon.is_none() && self.desc.sorts[d.sort].members.is_empty();
+        // After an error in the objects, an empty sort is that error's consequence.
+        if !empty(&domain) || args.iter().any(empty) || self.diags.has_errors() {
+            return;
+        }
+        let consequence = if kind.is_action() { "no transition exists, so no history is longer than 0 steps" } else { "no state exists, so every query is unsatisfiable" };
+        let sort = &self.desc.sorts[domain.sort].name;
+        self.diags.warning(sig.span, format!("`{}` takes its values in sort `{sort}`, which has no objects: {consequence}", sig.name));
     }
 
     fn resolve_attributes(&mut self, groups: &[(Vec<syntax::Signature>, KindRef)]) {

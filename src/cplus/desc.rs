@@ -47,6 +47,13 @@ pub enum ConstKind {
     AbFluent,
 }
 
+impl ConstKind {
+    pub fn is_action(self) -> bool {
+        use ConstKind::*;
+        matches!(self, Action | ExogenousAction | AbAction | Attribute { .. } | AdditiveAction)
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Constant {
     pub name: String,
@@ -59,8 +66,7 @@ pub struct Constant {
 
 impl Constant {
     pub fn is_action(&self) -> bool {
-        use ConstKind::*;
-        matches!(self.kind, Action | ExogenousAction | AbAction | Attribute { .. } | AdditiveAction)
+        self.kind.is_action()
     }
     pub fn is_rigid(&self) -> bool {
         self.kind == ConstKind::Rigid
