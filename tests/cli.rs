@@ -497,6 +497,10 @@ fn a_translation_or_query_chosen_for_hand_written_sides_is_a_usage_error() {
     let (code, _, err) = causeway(&["compare", "encodings/blocks.lp", "encodings/blocks.lp", "--maxstep", "4", "--query", "7"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--query 7 names a query of a C+ side"), "{err}");
+    // Nor a length: without --maxstep that is a usage error too (it exited 1, as bad input).
+    let (code, _, err) = causeway(&["compare", "encodings/blocks.lp", "encodings/blocks.lp"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("no query to give a length: pass --maxstep"), "{err}");
 }
 
 #[test]

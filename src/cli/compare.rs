@@ -115,12 +115,18 @@ pub fn run(args: CompareArgs) -> ExitCode {
 }
 
 /// The two sides, refusing the options that would be ignored: a translation for a hand-written
-/// side, a query label where neither side is C+ (hand-written encodings have no queries).
+/// side, a query label where neither side is C+ (hand-written encodings have no queries), and
+/// refusing two hand-written sides without `--maxstep`: only a query gives a length otherwise.
 fn sides(args: &CompareArgs) -> Result<(Side, Side), String> {
     let a = side(&args.a, args.encoding_a, "--encoding-a")?;
     let b = side(&args.b, args.encoding_b, "--encoding-b")?;
-    if let (Some(q), Side::Asp { .. }, Side::Asp { .. }) = (&args.query, &a, &b) {
-        return Err(format!("--query {q} names a query of a C+ side, and both sides are hand-written ASP encodings"));
+    if let (Side::Asp { .. }, Side::Asp { .. }) = (&a, &b) {
+        if let Some(q) = &args.query {
+            return Err(format!("--query {q} names a query of a C+ side, and both sides are hand-written ASP encodings"));
+        }
+        if args.maxstep.is_none() {
+            return Err("both sides are hand-written ASP encodings, which have no query to give a length: pass --maxstep".into());
+        }
     }
     Ok((a, b))
 }
