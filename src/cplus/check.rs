@@ -1019,6 +1019,9 @@ impl<'a> Checker<'a> {
                     if t == Term::Maxstep {
                         self.no_action_at_maxstep(|mut g| walk_atoms(&f, &mut g, false), span)?;
                     }
+                    if outside_every_history(&t) {
+                        self.diags.warning(span, "this time is outside every history (before 0 or after `maxstep`), so what is stamped with it holds at no length; a range query with it never ends");
+                    }
                     Some(Formula::At(t, Box::new(f)))
                 }
                 op if op.is_comparison() => self.comparison(*op, a, b, sc),
@@ -1630,6 +1633,17 @@ fn extremum(max: bool, a: Term, b: Term) -> Term {
 
 /// Where line `l` (from 1) of `text` begins, counting line breaks as Lua does (`\n`, `\r`,
 /// `\r\n` or `\n\r` each one), so a file with CR line ends gets Lua's errors on their line.
+/// A stamp no history has a state at: a negative step, or after `maxstep`.
+fn outside_every_history(t: &Term) -> bool {
+    use BinOp::{Add, Sub};
+    match t {
+        Term::Int(n) => *n < 0,
+        Term::Arith(Add, a, b) => matches!((&**a, &**b), (Term::Maxstep, Term::Int(k)) | (Term::Int(k), Term::Maxstep) if *k > 0),
+        Term::Arith(Sub, a, b) => matches!((&**a, &**b), (Term::Maxstep, Term::Int(k)) if *k < 0),
+        _ => false,
+    }
+}
+
 fn lua_line_start(text: &str, l: usize) -> usize {
     let b = text.as_bytes();
     let (mut i, mut line) = (0, 1);
