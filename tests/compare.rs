@@ -1,15 +1,16 @@
 //! `causeway compare`: equivalent encodings are recognised, and a wrong one is caught with a
 //! plan that shows the difference.
 
-use std::process::Command;
+use std::process::{Command, Output};
 
+/// `causeway compare ARGS` from the crate root, as it ended.
+fn run_compare(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_causeway")).current_dir(env!("CARGO_MANIFEST_DIR")).arg("compare").args(args).output().unwrap()
+}
+
+/// The JSON report of a comparison that must succeed.
 fn compare(a: &str, b: &str, extra: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["compare", a, b, "--format", "json"])
-        .args(extra)
-        .output()
-        .unwrap();
+    let out = run_compare(&[&[a, b, "--format", "json"][..], extra].concat());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     serde_json::from_slice(&out.stdout).unwrap()
 }
@@ -66,11 +67,7 @@ fn hand_written_sides_count_histories_and_keep_to_the_interface() {
     assert_eq!(v["equivalent"], true, "{v}");
     assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "{v}");
     // An encoding without a step part is not one of the interface.
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["compare", "encodings/blocks.cp", "tests/data/no_step.lp"])
-        .output()
-        .unwrap();
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/no_step.lp"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no `#program step(t).` part"));
 }
@@ -117,11 +114,7 @@ fn cplus_and_hand_written_hanoi_are_equivalent() {
 
 #[test]
 fn a_side_stopped_by_the_time_limit_leaves_the_comparison_undecided_with_the_timeout_code() {
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .args(["compare", "tests/data/unreachable.cp", "tests/data/unreachable.cp", "--timeout", "0.5", "--format", "json"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
+    let out = run_compare(&["tests/data/unreachable.cp", "tests/data/unreachable.cp", "--timeout", "0.5", "--format", "json"]);
     assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     assert_eq!((v["timed_out"].as_bool(), v["decided"].as_bool(), v["equivalent"].as_bool()), (Some(true), Some(false), Some(false)));
@@ -145,11 +138,7 @@ fn sides_that_answer_within_their_limits_are_reported_even_if_together_they_take
     // Each side enumerates for its whole second and both answer; one watchdog for both, due
     // 2.5 s after the start, ended the comparison while it compared the plan sets, printed
     // "a": null, "b": null and blamed grounding.
-    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .args(["compare", "tests/data/many_models.cp", "tests/data/many_models.cp", "--timeout", "1", "--format", "json"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
+    let out = run_compare(&["tests/data/many_models.cp", "tests/data/many_models.cp", "--timeout", "1", "--format", "json"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
     assert!(!stderr.contains("still grounding"), "{stderr}");
