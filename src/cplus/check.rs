@@ -769,7 +769,7 @@ impl<'a> Checker<'a> {
                         cond: Formula::True,
                         prior: Some(and(atom, and(cond, prior.unwrap_or(Formula::True)))),
                     }],
-                    _ if self.mentions_action(&cond) => {
+                    _ if self.mentions_constant(&cond, Constant::is_action) => {
                         self.diags.error(law.span, "the `if` part of a `rigid` law cannot mention actions: it is about the states the value stays the same in");
                         return None;
                     }
@@ -927,7 +927,7 @@ impl<'a> Checker<'a> {
                 syntax::QueryItem::Formula(e) => {
                     let mut sc = Scope { allow_stamps: true, ..Scope::default() };
                     if let Some(f) = self.formula(e, &mut sc) {
-                        if !contains_stamp(e) && self.mentions_time_dependent(&f) {
+                        if !contains_stamp(e) && self.mentions_constant(&f, |c| !c.is_rigid()) {
                             self.diags.error(e.span, "a query item about fluents or actions needs a time stamp, e.g. `0: F` or `maxstep: F`");
                             continue;
                         }
@@ -979,15 +979,10 @@ impl<'a> Checker<'a> {
         None
     }
 
-    fn mentions_action(&self, f: &Formula) -> bool {
+    /// True when an atom of `f` is of a constant that satisfies `is`.
+    fn mentions_constant(&self, f: &Formula, is: impl Fn(&Constant) -> bool) -> bool {
         let mut found = false;
-        visit_atoms(f, &mut |c| found |= self.desc.constants[c].is_action());
-        found
-    }
-
-    fn mentions_time_dependent(&self, f: &Formula) -> bool {
-        let mut found = false;
-        visit_atoms(f, &mut |c| found |= !self.desc.constants[c].is_rigid());
+        visit_atoms(f, &mut |c| found |= is(&self.desc.constants[c]));
         found
     }
 
@@ -1631,8 +1626,6 @@ fn extremum(max: bool, a: Term, b: Term) -> Term {
     Term::Arith(BinOp::Div, Box::new(twice), Box::new(Term::Int(2)))
 }
 
-/// Where line `l` (from 1) of `text` begins, counting line breaks as Lua does (`\n`, `\r`,
-/// `\r\n` or `\n\r` each one), so a file with CR line ends gets Lua's errors on their line.
 /// A stamp no history has a state at: a negative step, or after `maxstep`.
 fn outside_every_history(t: &Term) -> bool {
     use BinOp::{Add, Sub};
@@ -1644,6 +1637,8 @@ fn outside_every_history(t: &Term) -> bool {
     }
 }
 
+/// Where line `l` (from 1) of `text` begins, counting line breaks as Lua does (`\n`, `\r`,
+/// `\r\n` or `\n\r` each one), so a file with CR line ends gets Lua's errors on their line.
 fn lua_line_start(text: &str, l: usize) -> usize {
     let b = text.as_bytes();
     let (mut i, mut line) = (0, 1);
