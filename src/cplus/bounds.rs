@@ -6,6 +6,7 @@
 //! checker says where a divisor can be zero.
 
 use super::desc::{Cmp, Description, Domain, Formula, Head, LawBody, Term};
+use super::eval;
 use super::syntax::BinOp;
 use crate::oracle::Value;
 use std::collections::HashMap;
@@ -173,29 +174,29 @@ impl Bounds<'_> {
 
     fn domain(&self, d: Domain) -> Option<(i128, i128)> {
         let ints = self.integers(d)?;
-        Some((*ints.iter().min()?, *ints.iter().max()?))
+        Some((*ints.iter().min()? as i128, *ints.iter().max()? as i128))
     }
 
     /// The integers of a domain; `None` for the horizon's sorts, known only when solving.
-    fn integers(&self, d: Domain) -> Option<Vec<i128>> {
+    fn integers(&self, d: Domain) -> Option<Vec<i64>> {
         let s = &self.desc.sorts[d.sort];
         if s.horizon.is_some() {
             return None;
         }
-        Some(s.members.iter().filter_map(|v| if let Value::Int(n) = v { Some(*n as i128) } else { None }).collect())
+        Some(s.members.iter().filter_map(|v| if let Value::Int(n) = v { Some(*n) } else { None }).collect())
     }
 
     /// Values of the variables and constants of `divisor` that make it zero, as `N = 0`; `None`
     /// if there are none, or too many assignments to try (an interval alone would claim zeros
     /// that `2*N-1` never reaches).
     fn zero_of(&self, divisor: &Term) -> Option<String> {
-        let mut unknowns: Vec<(String, Vec<i128>)> = Vec::new();
+        let mut unknowns: Vec<(String, Vec<i64>)> = Vec::new();
         self.unknowns(divisor, &mut unknowns)?;
         let mut size: usize = 1;
         for (_, values) in &unknowns {
             size = size.checked_mul(values.len()).filter(|&n| n <= WITNESS_SEARCH)?;
         }
-        let mut env: HashMap<&str, i128> = HashMap::new();
+        let mut env: HashMap<&str, i64> = HashMap::new();
         for mut index in 0..size {
             for (name, values) in &unknowns {
                 env.insert(name, values[index % values.len()]);
@@ -215,7 +216,7 @@ impl Bounds<'_> {
 
     /// The variables and constants an integer term depends on, each with its integers; `None`
     /// for a term whose values are not all known before solving.
-    fn unknowns(&self, t: &Term, out: &mut Vec<(String, Vec<i128>)>) -> Option<()> {
+    fn unknowns(&self, t: &Term, out: &mut Vec<(String, Vec<i64>)>) -> Option<()> {
         let (name, domain) = match t {
             Term::Int(_) => return Some(()),
             Term::Neg(a) | Term::Abs(a) => return self.unknowns(a, out),
@@ -232,7 +233,7 @@ impl Bounds<'_> {
 }
 
 /// Whether a comparison is false with the variables and constants set; unknown is not false.
-fn excluded<'n>(guard: &Formula, env: &HashMap<&str, i128>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> bool {
+fn excluded<'n>(guard: &Formula, env: &HashMap<&str, i64>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> bool {
     let Formula::Cmp(cmp, a, b) = guard else { return false };
     let (Some(x), Some(y)) = (exact(a, env, names), exact(b, env, names)) else { return false };
     !match cmp {
@@ -245,25 +246,16 @@ fn excluded<'n>(guard: &Formula, env: &HashMap<&str, i128>, names: &dyn Fn(super
     }
 }
 
-/// The value of an integer term with its variables and constants set, as clingo computes it
-/// (truncating division); `None` where it is undefined.
-fn exact<'n>(t: &Term, env: &HashMap<&str, i128>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> Option<i128> {
-    Some(match t {
-        Term::Int(n) => *n as i128,
-        Term::Var(v) => *env.get(v.as_str())?,
-        Term::Const(c) => *env.get(names(c.id))?,
-        Term::Neg(a) => -exact(a, env, names)?,
-        Term::Abs(a) => exact(a, env, names)?.abs(),
-        Term::Arith(op, a, b) => {
-            let (x, y) = (exact(a, env, names)?, exact(b, env, names)?);
-            match op {
-                BinOp::Add => x + y,
-                BinOp::Sub => x - y,
-                BinOp::Mul => x * y,
-                BinOp::Div => x.checked_div(y)?,
-                _ => x.checked_rem(y)?,
-            }
-        }
-        _ => return None,
-    })
+/// The value of an integer term with its variables and constants set, by C+'s arithmetic
+/// ([`eval::arith`]: Prolog's `//` and `mod`); `None` where it is undefined.
+fn exact<'n>(t: &Term, env: &HashMap<&str, i64>, names: &dyn Fn(super::desc::ConstId) -> &'n str) -> Option<i64> {
+    match t {
+        Term::Int(n) => Some(*n),
+        Term::Var(v) => env.get(v.as_str()).copied(),
+        Term::Const(c) => env.get(names(c.id)).copied(),
+        Term::Neg(a) => exact(a, env, names)?.checked_neg(),
+        Term::Abs(a) => exact(a, env, names)?.checked_abs(),
+        Term::Arith(op, a, b) => eval::arith(*op, exact(a, env, names)?, exact(b, env, names)?),
+        _ => None,
+    }
 }

@@ -64,12 +64,7 @@ fn isolate(x: &str, side: &Term, other: Term) -> Option<Term> {
 /// Integers, variables and arithmetic only: a constant used as a value is read through an
 /// atom of its own, and objects and calls are no integers to solve over.
 fn arithmetic(t: &Term) -> bool {
-    match t {
-        Term::Int(_) | Term::Var(_) => true,
-        Term::Neg(a) | Term::Abs(a) => arithmetic(a),
-        Term::Arith(_, a, b) => arithmetic(a) && arithmetic(b),
-        _ => false,
-    }
+    !t.mentions(&|u| !matches!(u, Term::Int(_) | Term::Var(_) | Term::Neg(_) | Term::Abs(_) | Term::Arith(..)))
 }
 
 /// Every occurrence of a variable in `t`, repeats included.
@@ -86,9 +81,7 @@ fn variables(t: &Term, out: &mut Vec<String>) {
 }
 
 fn mentions(t: &Term, x: &str) -> bool {
-    let mut vars = Vec::new();
-    variables(t, &mut vars);
-    vars.iter().any(|v| v == x)
+    t.mentions(&|u| matches!(u, Term::Var(v) if v == x))
 }
 
 #[cfg(test)]
