@@ -15,7 +15,7 @@
 use super::plan::{Move, Plan, State};
 use super::problem::Problem;
 use super::nogood::generalise;
-use super::replay::{Ask, replay};
+use super::replay::{Ask, Violation, replay};
 use crate::oracle::{Oracle, OracleError, Value};
 use crate::perception::Perception;
 use crate::solve::{Action, History, OracleCalls, Search, Verdict, Watch, Watcher};
@@ -122,6 +122,11 @@ impl Checker {
     }
 }
 
+/// The first law a plan breaks by perception's answers, replayed from `initial`, if any.
+pub fn perceived_violation(initial: &State, plan: &Plan, ask: &mut Ask) -> Result<Option<Violation>, String> {
+    replay(initial, plan, ask).map(|(v, _)| v).map_err(|e| format!("perception failure: {e}"))
+}
+
 impl Search for Checker {
     fn on_model(&mut self, history: &History, _horizon: u32) -> Verdict {
         if self.error.is_some() {
@@ -137,10 +142,10 @@ impl Search for Checker {
         let calls = self.calls.clone();
         let mut ask = asker(&calls);
         let ask: &mut Ask = &mut ask;
-        let violation = match replay(&self.initial, &plan, ask) {
-            Ok((v, _)) => v,
+        let violation = match perceived_violation(&self.initial, &plan, ask) {
+            Ok(v) => v,
             Err(e) => {
-                self.error = Some(format!("perception failure: {e}"));
+                self.error = Some(e);
                 return Verdict::Stop;
             }
         };

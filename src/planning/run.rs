@@ -2,9 +2,9 @@
 //! problem, plan in the chosen mode, validate every plan on the true geometry, and report the
 //! counts and times the experiments compare.
 
-use super::modes::{Checker, Collect, Judged, Mode, PrefixCheck, SharedPerception, asker};
+use super::modes::{Checker, Collect, Judged, Mode, PrefixCheck, SharedPerception, asker, perceived_violation};
 use super::plan::{Plan, State};
-use super::replay::{Ask, replay};
+use super::replay::Ask;
 use super::problem::Problem;
 use super::validate::Validator;
 use crate::cplus::check::CheckOptions;
@@ -217,7 +217,7 @@ pub fn plan(req: &PlanRequest) -> Result<PlanReport, String> {
 /// plan is then measured, and an encoding whose external laws miss a check shows in the
 /// count. NONE has no perception to ask; the validator judges its plans.
 fn pre_judged(mode: Mode, initial: &State, plan: Plan, ask: &mut Ask) -> Result<Judged, String> {
-    let feasible = mode == Mode::None || replay(initial, &plan, ask).map_err(|e| format!("perception failure: {e}"))?.0.is_none();
+    let feasible = mode == Mode::None || perceived_violation(initial, &plan, ask)?.is_none();
     Ok(Judged { plan, feasible })
 }
 
