@@ -94,10 +94,22 @@ pub struct Request<'a> {
     /// Models per side at the answer length; 0 = all (needed to decide equivalence).
     pub models: usize,
     pub timeout: Option<std::time::Duration>,
-    /// Told `true` as each side's solving begins and `false` once clingo's work is over (the
-    /// plan and history sets are compared after it), so that a caller's watchdog gives each
-    /// side its own time limit and never ends a comparison whose sides have answered.
-    pub solving: &'a dyn Fn(bool),
+    /// clingo options for side A and for side B (a hand-written side's projection on the
+    /// interface atoms comes first).
+    pub solver_args: [Vec<String>; 2],
+    /// Told how the comparison goes, so that a caller's watchdog gives each side its own time
+    /// limit, never ends a comparison whose sides have answered, and reports the sides that have.
+    pub progress: &'a dyn Fn(Progress),
+}
+
+/// How a comparison goes, as its caller hears it.
+pub enum Progress<'a> {
+    /// A side's clingo work begins.
+    Solving,
+    /// A side has answered: its figures are final.
+    Answered(&'a SideReport),
+    /// clingo's work is over (the plan and history sets are compared after it).
+    Done,
 }
 
 /// Why a comparison could not be made.
@@ -110,12 +122,21 @@ pub enum CompareError {
 }
 
 pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareError> {
-    let prepared_a = prepare(a, req)?;
-    let prepared_b = prepare(b, req)?;
+    // Both sides are read before either error is reported: a user fixing one side should not
+    // learn of the other's errors only on the next run.
+    let (prepared_a, prepared_b) = match (prepare(a, req), prepare(b, req)) {
+        (Ok(pa), Ok(pb)) => (pa, pb),
+        (Err(CompareError::Input(ea)), Err(CompareError::Input(eb))) if ea != eb => {
+            return Err(CompareError::Input(format!("{}\n{eb}", ea.trim_end())));
+        }
+        (Err(e), _) | (_, Err(e)) => return Err(e),
+    };
     let (maxstep_a, maxstep_b) = horizons(req, &prepared_a, &prepared_b)?;
-    let a = run_side(a, prepared_a, &maxstep_a, req)?;
-    let b = run_side(b, prepared_b, &maxstep_b, req)?;
-    (req.solving)(false);
+    let a = run_side(a, prepared_a, &maxstep_a, &req.solver_args[0], req)?;
+    (req.progress)(Progress::Answered(&a));
+    let b = run_side(b, prepared_b, &maxstep_b, &req.solver_args[1], req)?;
+    (req.progress)(Progress::Answered(&b));
+    (req.progress)(Progress::Done);
     let plans = |r: &SideReport| r.answer.models.iter().map(|m| m.actions.clone()).collect::<BTreeSet<_>>();
     let histories = |r: &SideReport| r.answer.models.iter().cloned().map(|m| (m.states, m.actions)).collect::<BTreeSet<_>>();
     let (plans_a, plans_b, histories_a, histories_b) = (plans(&a), plans(&b), histories(&a), histories(&b));
@@ -222,12 +243,13 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
     }
 }
 
-fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Result<SideReport, CompareError> {
+fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &Request) -> Result<SideReport, CompareError> {
     let hand_written = matches!(side, Side::Asp { .. });
-    let solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
+    let mut solver_args = if hand_written { vec!["--project=project".to_string()] } else { Vec::new() };
+    solver_args.extend(args.iter().cloned());
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args, progress: None };
     let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
-    (req.solving)(true);
+    (req.progress)(Progress::Solving);
     let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
         .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.
@@ -238,5 +260,7 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, req: &Request) -> Resul
         )));
     }
     answer.stats.translate_s = p.translate_s;
-    Ok(SideReport { name: side.describe(), answer })
+    // Two sides may be one encoding under two solver configurations.
+    let name = if args.is_empty() { side.describe() } else { format!("{}, clingo options `{}`", side.describe(), args.join(" ")) };
+    Ok(SideReport { name, answer })
 }

@@ -148,3 +148,50 @@ fn sides_that_answer_within_their_limits_are_reported_even_if_together_they_take
         assert!(v[side]["model_count"].as_u64() > Some(0), "{side}: {v}");
     }
 }
+
+#[test]
+fn a_side_still_grounding_at_its_limit_keeps_the_answered_side_in_the_report() {
+    // A answers in milliseconds; B grounds far longer than its limit. The watchdog's report had
+    // "a": null, throwing A's answer away.
+    let out = run_compare(&["tests/data/toggle-in-2.cp", "tests/data/long_grounding.cp", "--timeout", "1", "--format", "json"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("ended side B while clingo was still grounding"), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!((v["a"]["result"].as_str(), v["a"]["model_count"].as_u64(), v["a"]["exhausted"].as_bool()), (Some("SATISFIABLE"), Some(8), Some(true)), "{v}");
+    assert!(v["b"].is_null(), "{v}");
+    let out = run_compare(&["tests/data/toggle-in-2.cp", "tests/data/long_grounding.cp", "--timeout", "1"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("SATISFIABLE, shortest length 2, 8 models") && text.contains("UNDECIDED: the time limit stopped side B"), "{text}");
+}
+
+#[test]
+fn the_errors_of_both_sides_are_reported_in_one_run() {
+    let out = run_compare(&["tests/diagnostics/arity.cp", "tests/diagnostics/outside_sort.cp"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("arity.cp:7:8: error") && stderr.contains("outside_sort.cp:6:11: error"), "{stderr}");
+    // One file with errors on both sides lists them once.
+    let out = run_compare(&["tests/diagnostics/arity.cp", "tests/diagnostics/arity.cp"]);
+    assert_eq!(String::from_utf8_lossy(&out.stderr).matches("arity.cp:7:8: error").count(), 1);
+}
+
+#[test]
+fn solver_options_apply_to_both_sides_or_to_one() {
+    // The same encoding under two configurations: the same histories, the options named.
+    let v = compare("encodings/hanoi.cp", "encodings/hanoi.cp", &["--maxstep", "9", "--solver-args-b", "--heuristic=Domain --dom-mod=level,show", "--stats"]);
+    assert_eq!((&v["equivalent"], &v["b"]["model_count"]), (&true.into(), &95.into()), "{v}");
+    assert!(v["b"]["name"].as_str().unwrap().contains("`--heuristic=Domain --dom-mod=level,show`"), "{v}");
+    assert!(!v["a"]["name"].as_str().unwrap().contains("clingo options"), "{v}");
+    assert!(v["a"]["stats"]["clingo"]["solving"].is_object() && v["b"]["stats"]["horizons"].is_array(), "{v}");
+    // Parallel solving on both sides counts the same histories.
+    let v = compare("encodings/hanoi.cp", "encodings/hanoi.lp", &["--maxstep", "9", "--solver-args", "-t 2"]);
+    assert_eq!((&v["equivalent"], &v["a"]["model_count"], &v["b"]["model_count"]), (&true.into(), &95.into(), &95.into()), "{v}");
+    // What compare counts with is its own; clingo's own complaints are usage errors too.
+    for (args, says) in [(["--solver-args-a", "--project=show"], "projects each side"), (["--solver-args", "-n 3"], "causeway's own option"), (["--solver-args", "--bogus"], "unknown option")] {
+        let out = run_compare(&[&["encodings/hanoi.cp", "encodings/hanoi.lp", "--maxstep", "9"][..], &args[..]].concat());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
+    }
+}

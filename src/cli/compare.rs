@@ -3,7 +3,7 @@
 use super::output::say;
 use super::solve::{EncodingArg, Format, parse_maxstep};
 use super::EXIT_INPUT;
-use crate::compare::{CompareError, Comparison, Instance, Request, Side, SideReport, compare};
+use crate::compare::{CompareError, Comparison, Instance, Progress, Request, Side, SideReport, compare};
 use crate::planning::problem::Problem;
 use crate::solve::{History, OracleCalls};
 use std::cell::RefCell;
@@ -12,7 +12,7 @@ use clap::Args;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use super::ending::Deadline;
 
@@ -50,6 +50,21 @@ pub struct CompareArgs {
     /// without, they are false (NONE).
     #[arg(long, requires = "scene")]
     pub externals: bool,
+    /// clingo options for both sides, as `solve --solver-args` takes them (`-t 2`,
+    /// `--heuristic=Domain`, …).
+    #[arg(long, allow_hyphen_values = true)]
+    pub solver_args: Option<String>,
+    /// clingo options for side A only, after --solver-args: compare one encoding under two
+    /// solver configurations.
+    #[arg(long, allow_hyphen_values = true)]
+    pub solver_args_a: Option<String>,
+    /// clingo options for side B only, after --solver-args.
+    #[arg(long, allow_hyphen_values = true)]
+    pub solver_args_b: Option<String>,
+    /// Text: add choices and conflicts; JSON: add each side's clingo statistics tree and its
+    /// cost per length.
+    #[arg(long)]
+    pub stats: bool,
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
 }
@@ -69,6 +84,13 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(super::EXIT_USAGE);
         }
     };
+    let solver_args = match solver_args(&args) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("causeway: {e}");
+            return ExitCode::from(super::EXIT_USAGE);
+        }
+    };
     let instance = match args.scene.as_deref().map(|s| scene_instance(s, args.externals)).transpose() {
         Ok(i) => i,
         Err(e) => {
@@ -76,8 +98,8 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(EXIT_INPUT);
         }
     };
-    let solving: Box<dyn Fn(bool)> = match args.timeout {
-        Some(limit) => Box::new(watchdog(Duration::from_secs_f64(limit), args.format)),
+    let progress: Box<dyn Fn(Progress)> = match args.timeout {
+        Some(limit) => Box::new(watchdog(Duration::from_secs_f64(limit), args.format, args.stats)),
         None => Box::new(|_| {}),
     };
     let req = Request {
@@ -86,7 +108,8 @@ pub fn run(args: CompareArgs) -> ExitCode {
         maxstep,
         models: args.models,
         timeout: args.timeout.map(Duration::from_secs_f64),
-        solving: &*solving,
+        solver_args,
+        progress: &*progress,
     };
     let c = match compare(&a, &b, &req) {
         Ok(c) => c,
@@ -101,8 +124,8 @@ pub fn run(args: CompareArgs) -> ExitCode {
     };
     super::ending::reporting();
     match args.format {
-        Format::Json => say!("{}", to_json(&c)),
-        Format::Text => print_text(&c),
+        Format::Json => say!("{}", to_json(&c, args.stats)),
+        Format::Text => print_text(&c, args.stats),
     }
     let timed_out: Vec<&str> = [("A", &c.a), ("B", &c.b)].into_iter().filter(|(_, s)| s.answer.timed_out).map(|(n, _)| n).collect();
     if timed_out.is_empty() {
@@ -141,32 +164,95 @@ fn side(file: &Path, encoding: Option<EncodingArg>, flag: &str) -> Result<Side, 
     }
 }
 
+/// `--solver-args` and each side's own, refusing what compare must set itself: the number
+/// of models is `--models`, and projection on the interface atoms is how histories are counted.
+fn solver_args(args: &CompareArgs) -> Result<[Vec<String>; 2], String> {
+    let words = |s: &Option<String>| s.as_deref().map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>()).unwrap_or_default();
+    let shared = words(&args.solver_args);
+    let side = |own: &Option<String>| [shared.clone(), words(own)].concat();
+    let sides = [side(&args.solver_args_a), side(&args.solver_args_b)];
+    for a in sides.iter().flatten() {
+        if a.starts_with("--project") {
+            return Err(format!("`{a}`: compare projects each side on its fluent and action atoms to count histories; a projection of its own would change what is compared"));
+        }
+    }
+    Ok(sides)
+}
+
 /// If a side is still busy a little after its own limit (clingo grounding), end with an
-/// undecided report and the timeout code, as `solve` does. Returns the request's `solving`:
-/// each side's solving starts its own limit, and the end of clingo's work stops the watch (one
-/// deadline for both sides, from the start, ended comparisons whose sides had both answered
-/// within their limits but together took longer, and threw their answers away).
-fn watchdog(limit: Duration, format: Format) -> impl Fn(bool) {
+/// undecided report of the sides that have answered and the timeout code, as `solve` does.
+/// Returns the request's `progress`: each side's solving starts its own limit, and the end of
+/// clingo's work stops the watch (one deadline for both sides, from the start, ended
+/// comparisons whose sides had both answered within their limits but together took longer,
+/// and threw their answers away).
+fn watchdog(limit: Duration, format: Format, stats: bool) -> impl Fn(Progress) {
     let grace = Duration::from_millis(500).max(limit / 10);
     // Reading and translating the sides come first, under the limit too.
     let deadline = Arc::new(Deadline::new(Some(Instant::now() + limit + grace)));
+    let sides: Arc<Mutex<Sides>> = Arc::default();
+    let report = sides.clone();
     super::ending::watch(deadline.clone(), super::EXIT_TIMEOUT.into(), move || {
-        if format == Format::Json {
-            say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "a": null, "b": null}));
+        let Sides { started, answered } = report.lock().map(|s| s.clone()).unwrap_or_default();
+        let busy = ["A", "B"][answered.len().min(1)];
+        match format {
+            Format::Json => {
+                let side = |i: usize| answered.get(i).map_or(serde_json::Value::Null, |(_, v)| v.clone());
+                say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "a": side(0), "b": side(1)}));
+            }
+            Format::Text => {
+                for ((summary, _), name) in answered.iter().zip(["A", "B"]) {
+                    say!("{name}: {summary}");
+                }
+                say!("UNDECIDED: the time limit stopped side {busy}");
+            }
         }
-        eprintln!("causeway: the time limit ended the comparison while clingo was still grounding");
+        let doing = if started > answered.len() { "while clingo was still grounding" } else { "while it was read and translated" };
+        eprintln!("causeway: the time limit ended side {busy} {doing}: the comparison is undecided");
     });
-    move |busy| deadline.set(busy.then(|| Instant::now() + limit + grace))
+    move |p| {
+        let Ok(mut s) = sides.lock() else { return };
+        match p {
+            Progress::Solving => {
+                s.started += 1;
+                deadline.set(Some(Instant::now() + limit + grace));
+            }
+            Progress::Answered(side) => {
+                let a = &side.answer;
+                let length = a.maxstep.map_or("none".into(), |n| n.to_string());
+                let summary = format!("{}: {}, shortest length {length}, {} models", side.name, a.outcome.as_str(), count(a));
+                s.answered.push((summary, side_json(side, stats)));
+                deadline.set(None);
+            }
+            Progress::Done => deadline.set(None),
+        }
+    }
 }
 
-fn side_json(s: &SideReport) -> serde_json::Value {
+/// What the watchdog reports of the sides: how many began solving, and the answered ones'
+/// summary line and JSON.
+#[derive(Clone, Default)]
+struct Sides {
+    started: usize,
+    answered: Vec<(String, serde_json::Value)>,
+}
+
+/// Models found, with `+` where the enumeration stopped before the last.
+fn count(a: &crate::solve::Answer) -> String {
+    format!("{}{}", a.models.len(), if a.exhausted { "" } else { "+" })
+}
+
+fn side_json(s: &SideReport, stats: bool) -> serde_json::Value {
     let a = &s.answer;
-    json!({
+    let mut v = json!({
         "name": s.name, "result": a.outcome.as_str(), "maxstep": a.maxstep, "model_count": a.models.len(),
         "exhausted": a.exhausted, "atoms": a.stats.atoms, "rules": a.stats.rules,
         "translate_s": a.stats.translate_s, "ground_s": a.stats.ground_s, "solve_s": a.stats.solve_s,
         "choices": a.stats.choices, "conflicts": a.stats.conflicts,
-    })
+    });
+    if stats {
+        v["stats"] = json!({"clingo": a.stats.clingo.clone().unwrap_or_default(), "horizons": a.stats.horizons});
+    }
+    v
 }
 
 /// A scene's true problem for both sides, and the ground-truth oracle if `externals`.
@@ -190,16 +276,16 @@ fn scene_instance(scene_file: &Path, externals: bool) -> Result<Instance, String
     Ok(Instance { cplus: vec![file], facts: problem.to_asp_facts(), oracle_predicates, oracle })
 }
 
-fn to_json(c: &Comparison) -> serde_json::Value {
+fn to_json(c: &Comparison, stats: bool) -> serde_json::Value {
     let plan = |h: &Option<History>| h.as_ref().map(|m| json!({"states": m.states, "actions": m.actions}));
     json!({
         "equivalent": c.equivalent, "decided": c.decided, "timed_out": c.a.answer.timed_out || c.b.answer.timed_out, "plans_equal": c.plans_equal, "histories_equal": c.histories_equal, "plans_only": c.plans_only,
-        "a": side_json(&c.a), "b": side_json(&c.b),
+        "a": side_json(&c.a, stats), "b": side_json(&c.b, stats),
         "only_in_a": plan(&c.only_in_a), "only_in_b": plan(&c.only_in_b),
     })
 }
 
-fn print_text(c: &Comparison) {
+fn print_text(c: &Comparison, stats: bool) {
     say!("A: {}\nB: {}\n", c.a.name, c.b.name);
     say!("| | A | B |\n|---|---|---|");
     let (a, b) = (&c.a.answer, &c.b.answer);
@@ -207,12 +293,17 @@ fn print_text(c: &Comparison) {
     row("result", a.outcome.as_str().into(), b.outcome.as_str().into());
     let length = |x: &crate::solve::Answer| x.maxstep.map_or("none".to_string(), |n| n.to_string());
     row("shortest length", length(a), length(b));
-    let count = |x: &crate::solve::Answer| format!("{}{}", x.models.len(), if x.exhausted { "" } else { "+" });
     row("models", count(a), count(b));
     row("ground atoms", a.stats.atoms.to_string(), b.stats.atoms.to_string());
     row("ground rules", a.stats.rules.to_string(), b.stats.rules.to_string());
     row("ground (s)", format!("{:.3}", a.stats.ground_s), format!("{:.3}", b.stats.ground_s));
     row("solve (s)", format!("{:.3}", a.stats.solve_s), format!("{:.3}", b.stats.solve_s));
+    if stats {
+        row("translate (s)", format!("{:.3}", a.stats.translate_s), format!("{:.3}", b.stats.translate_s));
+        row("choices", a.stats.choices.to_string(), b.stats.choices.to_string());
+        row("conflicts", a.stats.conflicts.to_string(), b.stats.conflicts.to_string());
+        row("lengths tried", a.stats.horizons.len().to_string(), b.stats.horizons.len().to_string());
+    }
     say!();
     let of = if c.decided { "" } else { " (of the models found)" };
     say!("plans equal: {}   histories equal: {}{of}", c.plans_equal, c.histories_equal);
