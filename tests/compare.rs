@@ -88,10 +88,14 @@ fn the_manipulation_pair_is_compared_on_a_scene() {
 
 #[test]
 fn split_bodies_keep_the_histories() {
-    for q in ["0", "1", "4", "5"] {
-        let v = compare("tests/cplus/convoy.cp", "tests/cplus/convoy.cp", &["--encoding-b", "unprojected", "--query", q]);
-        assert_eq!(v["equivalent"], true, "query {q}: {v}");
-        assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "query {q}: {v}");
+    // convoy's bodies are split where a comparison joins two values, cart's where a sum does.
+    for (file, queries) in [("tests/cplus/convoy.cp", &["0", "1", "4", "5"][..]), ("tests/cplus/cart.cp", &["0", "1", "3"][..])] {
+        for q in queries {
+            let v = compare(file, file, &["--encoding-b", "unprojected", "--query", q]);
+            assert_eq!(v["equivalent"], true, "{file} query {q}: {v}");
+            assert_eq!(v["a"]["model_count"], v["b"]["model_count"], "{file} query {q}: {v}");
+            assert!(v["a"]["rules"] != v["b"]["rules"], "{file} query {q}: the translations should differ: {v}");
+        }
     }
 }
 

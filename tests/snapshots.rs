@@ -16,6 +16,7 @@ const SNAPSHOTS: &[(&str, &str)] = &[
     ("static_nonexec", "tests/cplus/static_nonexec.cp"),
     ("convoy", "tests/cplus/convoy.cp"),
     ("solved_equations", "tests/cplus/solved_equations.cp"),
+    ("cart", "tests/cplus/cart.cp"),
 ];
 
 #[test]

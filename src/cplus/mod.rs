@@ -9,6 +9,7 @@ pub mod check;
 pub mod desc;
 mod equations;
 pub mod eval;
+mod factor;
 pub mod load;
 pub mod parse;
 mod project;

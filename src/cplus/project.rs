@@ -97,7 +97,7 @@ fn candidate(head_vars: &BTreeSet<String>, body: &[String]) -> Option<Projection
 }
 
 /// The variables of some literals.
-fn vars<S: AsRef<str>>(lits: impl IntoIterator<Item = S>) -> BTreeSet<String> {
+pub(super) fn vars<S: AsRef<str>>(lits: impl IntoIterator<Item = S>) -> BTreeSet<String> {
     let mut all = BTreeSet::new();
     for l in lits {
         scan_vars(l.as_ref(), false, &mut BTreeSet::new(), &mut all);
@@ -106,12 +106,12 @@ fn vars<S: AsRef<str>>(lits: impl IntoIterator<Item = S>) -> BTreeSet<String> {
 }
 
 /// `sort(s,X)`: the guard of X alone.
-fn is_guard(lit: &str, v: &str) -> bool {
+pub(super) fn is_guard(lit: &str, v: &str) -> bool {
     lit.starts_with("sort(") && lit.ends_with(&format!(",{v})")) && vars([lit]).len() == 1
 }
 
 /// A built-in comparison such as `Q'1 >= Q'2` or `|(D1-D)| < 2`.
-fn is_comparison(lit: &str) -> bool {
+pub(super) fn is_comparison(lit: &str) -> bool {
     !binds(lit)
         && !lit.starts_with("not ")
         && !lit.starts_with('#')
@@ -120,7 +120,7 @@ fn is_comparison(lit: &str) -> bool {
 }
 
 /// The arguments `[c, v, T]` of a fluent or action atom `h(c,v,T)` / `o(a,v,T)`.
-fn fluent_args(lit: &str) -> Option<Vec<&str>> {
+pub(super) fn fluent_args(lit: &str) -> Option<Vec<&str>> {
     if !(binds(lit) && (lit.starts_with("h(") || lit.starts_with("o(")) && lit.ends_with(')')) {
         return None;
     }
@@ -141,12 +141,12 @@ fn fluent_args(lit: &str) -> Option<Vec<&str>> {
     (args.len() == 3).then_some(args)
 }
 
-fn value_of(lit: &str) -> Option<&str> {
+pub(super) fn value_of(lit: &str) -> Option<&str> {
     fluent_args(lit).map(|a| a[1])
 }
 
 /// The time of a fluent or action atom, so that each step's auxiliary atoms are its own.
-fn time_of(lit: &str) -> Option<&str> {
+pub(super) fn time_of(lit: &str) -> Option<&str> {
     fluent_args(lit).map(|a| a[2])
 }
 

@@ -598,12 +598,13 @@ impl Translator<'_> {
         self.conditions(&law.condition, times, &mut body, &mut out);
         self.head_component = None;
         let body = self.complete_law(&law.vars, body);
-        let body = if matches!(self.encoding, Encoding::Unprojected | Encoding::Peer) {
-            body
+        let (head_text, body) = if matches!(self.encoding, Encoding::Unprojected | Encoding::Peer) {
+            (head_text, body)
         } else {
-            let (defs, body) = super::project::project(&head_text, body, &mut || format!("aux{}", self.aux_id()));
-            out.rules.extend(defs);
-            body
+            let (factored, head_text, body) = super::factor::factor(head_text, body, &mut || format!("aux{}", self.aux_id()));
+            let (projected, body) = super::project::project(&head_text, body, &mut || format!("aux{}", self.aux_id()));
+            out.rules.extend(factored.into_iter().chain(projected));
+            (head_text, body)
         };
         let mut text = String::new();
         for r in out.rules {

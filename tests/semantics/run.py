@@ -7,7 +7,7 @@ usage: python3 tests/semantics/run.py [-v] [--fuzz N] [--fuzz2 N] [--seed0 S] [-
 import os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from domains import DOMAINS
-import domains2, domains3, domains4, domains5, domains6, domains7  # noqa: register more domains
+import domains2, domains3, domains4, domains5, domains6, domains7, domains8  # noqa: register more domains
 import fuzz, fuzz2
 from harness import run_causeway, decode, show, finish, WORK
 from bruteforce import canon
