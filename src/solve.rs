@@ -239,8 +239,8 @@ fn options_error(e: ClingoError, solver_args: &[String]) -> SolveError {
     let what = text.rsplit_once("last: ").map_or(text.as_str(), |(_, w)| w);
     let what = what.strip_prefix("In context '<libclingo>': ").unwrap_or(what);
     // The number of models is our positional argument, so a bare word is a second one, which
-    // clingo names only as 'Positional Option'.
-    if what.contains("'Positional Option'") {
+    // clingo names only as 'Positional Option' (a word) or as the models given twice (a number).
+    if what.contains("'Positional Option'") || what.contains("multiple occurrences: 'models'") {
         let bare: Vec<String> = solver_args
             .iter()
             .enumerate()
@@ -255,6 +255,64 @@ fn options_error(e: ClingoError, solver_args: &[String]) -> SolveError {
         }
     }
     SolveError::Options(what.to_string())
+}
+
+/// The long options causeway sets or guards. clingo takes any unambiguous prefix of a long
+/// option's name (`--enum=brave` is `--enum-mode=brave`, `--mode` is `--models`), so the user's
+/// options are read under their full names before they are checked.
+const GUARDED: [&str; 6] = ["enum-mode", "models", "project", "solve-limit", "stats", "warn"];
+
+/// `--NAME[=V]` with NAME a prefix of exactly one guarded option, under that option's full name;
+/// anything else as it is.
+fn full_name(arg: &str) -> String {
+    let Some(rest) = arg.strip_prefix("--") else { return arg.to_string() };
+    let (name, value) = rest.split_once('=').map_or((rest, None), |(n, v)| (n, Some(v)));
+    let hits: Vec<&str> = GUARDED.iter().copied().filter(|g| g.starts_with(name)).collect();
+    match hits.as_slice() {
+        [g] if name.len() >= 3 && *g != name => format!("--{g}{}", value.map_or(String::new(), |v| format!("={v}"))),
+        _ => arg.to_string(),
+    }
+}
+
+/// The user's solver options, guarded options under their full names, or why they are refused:
+/// those that would change what causeway counts or reads as an answer.
+/// `projects`: the program has `#project` statements (a hand-written side of `compare`
+/// projects on its interface atoms so).
+fn checked_solver_args(user: &[String], projects: bool) -> Result<Vec<String>, SolveError> {
+    let sa: Vec<String> = user.iter().map(|a| full_name(a)).collect();
+    // How the user wrote an option, and what clingo reads it as if that differs.
+    let shown = |i: usize| if sa[i] == user[i] { format!("`{}`", user[i]) } else { format!("`{}` (clingo reads `{}`)", user[i], sa[i]) };
+    // The model count is causeway's own: it counts accepted histories, clingo's would not.
+    if let Some(i) = sa.iter().position(|a| a.starts_with("--models") || (a.starts_with("-n") && !a.starts_with("--"))) {
+        return Err(SolveError::Options(format!("{}: the number of models is causeway's own option, `--models K`", shown(i))));
+    }
+    // Brave and cautious consequences, or a query's, are not models: decoded as histories they
+    // would show one fluent with several values at once.
+    let enum_mode = sa.iter().enumerate().find_map(|(i, a)| match a.as_str() {
+        "-e" | "--enum-mode" => sa.get(i + 1).map(|m| (format!("{} {m}", user[i]), m.as_str())),
+        _ => a.strip_prefix("--enum-mode=").or_else(|| a.strip_prefix("-e")).map(|m| (shown(i), m.trim_start_matches('='))),
+    });
+    if let Some((a, "brave" | "cautious" | "query")) = enum_mode {
+        return Err(SolveError::Options(format!("{a}: consequences are not histories; causeway enumerates models (--enum-mode=auto, bt, record or domRec)")));
+    }
+    // Histories are counted by projecting on the shown atoms; no projection counts answer
+    // sets, and projecting on `#project` statements where there are none (a translation
+    // without them) counts one. Bare `--project` is `auto`: the statements if any.
+    if let Some(i) = sa.iter().position(|a| a.starts_with("--project")) {
+        let mode = sa[i].strip_prefix("--project").unwrap_or("");
+        let mode = mode.strip_prefix('=').map(|v| v.split(',').next().unwrap_or(v)).or(mode.is_empty().then_some("auto"));
+        if !(mode == Some("show") || (projects && matches!(mode, Some("project" | "auto")))) {
+            return Err(SolveError::Options(format!(
+                "{}: causeway counts histories by projecting on the shown atoms, `--project=show` (a backtracking level may follow: `--project=show,1`)",
+                shown(i)
+            )));
+        }
+    }
+    // A solver limit ends a search unfinished, which would read as "no history of this length".
+    if let Some(i) = sa.iter().position(|a| a.starts_with("--solve-limit")) {
+        return Err(SolveError::Options(format!("{}: a search stopped unfinished would read as no history at that length; limit the time with `--timeout S`", shown(i))));
+    }
+    Ok(sa)
 }
 
 /// The program's three parts, a parse error being the program's fault, not causeway's.
@@ -622,6 +680,8 @@ fn search_program(
 ) -> Result<Answer, SolveError> {
     let _serial = CLINGO.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let start = Instant::now();
+    let projects = [&program.base, &program.step, &program.check].iter().any(|text| text.contains("#project"));
+    let solver_args = checked_solver_args(&opts.solver_args, projects)?;
     // Enumerate everything and count accepted models here: clingo's own limit would count
     // rejected models too.
     let mut args = vec!["0".to_string()];
@@ -629,25 +689,11 @@ fn search_program(
     // never multiply models). A user's own setting of one of these options replaces ours:
     // clingo rejects an option given twice.
     for (option, ours) in [("--warn", "--warn=none"), ("--stats", "--stats"), ("--project", "--project=show")] {
-        if !opts.solver_args.iter().any(|a| a.starts_with(option)) {
+        if !solver_args.iter().any(|a| a.starts_with(option)) {
             args.push(ours.into());
         }
     }
-    // The model count is causeway's own: it counts accepted histories, clingo's would not.
-    if let Some(a) = opts.solver_args.iter().find(|a| a.starts_with("--models") || (a.starts_with("-n") && !a.starts_with("--"))) {
-        return Err(SolveError::Options(format!("`{a}`: the number of models is causeway's own option, `--models K`")));
-    }
-    // Brave and cautious consequences, or a query's, are not models: decoded as histories they
-    // would show one fluent with several values at once.
-    let sa = &opts.solver_args;
-    let enum_mode = sa.iter().enumerate().find_map(|(i, a)| match a.as_str() {
-        "-e" | "--enum-mode" => sa.get(i + 1).map(|m| (format!("{a} {m}"), m.as_str())),
-        _ => a.strip_prefix("--enum-mode=").or_else(|| a.strip_prefix("-e")).map(|m| (a.clone(), m.trim_start_matches('='))),
-    });
-    if let Some((a, "brave" | "cautious" | "query")) = enum_mode {
-        return Err(SolveError::Options(format!("`{a}`: consequences are not histories; causeway enumerates models (--enum-mode=auto, bt, record or domRec)")));
-    }
-    args.extend(opts.solver_args.iter().cloned());
+    args.extend(solver_args);
     let (functions, calls) = Handler::new(oracle, program)?;
     let decoder = Decoder::new(desc);
     match watcher {
@@ -898,6 +944,9 @@ fn solve_length<C: ControlCtx>(
             EnumEnd::Interrupted => return Ok((ctl, LengthEnd::Interrupted)),
             EnumEnd::Stopped => return Ok((ctl, LengthEnd::Stopped)),
             EnumEnd::Exhausted { sat: s } => return Ok((ctl, LengthEnd::Exhausted { sat: sat || s })),
+            EnumEnd::Unfinished => {
+                return Err(SolveError::Options(format!("the solver stopped before it finished the search at length {horizon}; an option among the solver's may limit it")));
+            }
         }
     }
 }
@@ -955,6 +1004,8 @@ enum EnumEnd {
     Replan,
     Interrupted,
     Stopped,
+    /// The solver stopped without exhausting the search and without being asked to.
+    Unfinished,
 }
 
 fn enumerate<C: ControlCtx>(ctl: GenericControl<C>, decoder: &Decoder, horizon: u32, deadline: Option<Instant>, opts: &SolveOptions, hook: &mut dyn Search, run: &mut Run) -> Result<(GenericControl<C>, EnumEnd), ClingoError> {
@@ -1011,7 +1062,13 @@ fn enumerate<C: ControlCtx>(ctl: GenericControl<C>, decoder: &Decoder, horizon: 
         }
         h.resume()?;
     };
-    h.get()?;
+    let result = h.get()?;
+    // The models ran out without a cancel of ours, but the solver did not finish its search (a
+    // limit of its own): this length is undecided, not refuted.
+    let end = match end {
+        EnumEnd::Exhausted { .. } if !result.contains(clingo::SolveResult::EXHAUSTED) => EnumEnd::Unfinished,
+        end => end,
+    };
     let ctl = h.close()?;
     Ok((ctl, end))
 }

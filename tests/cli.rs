@@ -513,3 +513,38 @@ fn perceive_refuses_a_seed_beside_a_captured_cloud() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("zero.ply"), "{err}");
 }
+
+/// clingo reads any unambiguous prefix of a long option, so `--enum=brave` is `--enum-mode=brave`:
+/// it must be refused as the full name is, not change the count (to 7 brave "models" of 64).
+/// Options that change what is counted (other projections) or that stop the search unfinished
+/// (which read as "no history at this length", UNSATISFIABLE) are refused too.
+#[test]
+fn solver_options_that_would_change_the_answer_are_refused_under_any_spelling() {
+    let solve = |sa: &str| causeway(&["solve", "tests/cplus/bounded.cp", "--query", "3", "--models", "0", "--format", "json", "--solver-args", sa]);
+    for (sa, why) in [
+        ("--enum=brave", "consequences are not histories"),
+        ("--enum-m=cautious", "consequences are not histories"),
+        ("--mod=3", "`--models K`"),
+        ("--mode=gringo", "`--models K`"),
+        ("--project=no", "`--project=show`"),
+        ("--proj=project", "`--project=show`"),
+        ("--project", "`--project=show`"),
+        ("--solve-limit=1", "`--timeout S`"),
+        ("--solve=5", "`--timeout S`"),
+        ("-t 2 5", "`5` is no option"),
+    ] {
+        let (code, out, err) = solve(sa);
+        assert_eq!(code, 2, "{sa}: {out}{err}");
+        assert!(err.contains(why) && !err.contains("multiple occurrences"), "{sa}: {err}");
+    }
+    for sa in ["--project=show", "--project=show,1", "--stat", "--war=all", "-t 2", "-t 2,split"] {
+        let (code, out, err) = solve(sa);
+        assert_eq!(code, 0, "{sa}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["model_count"], 64, "{sa}");
+    }
+    // hanoi needs conflicts: under `--solve-limit=1` every length was "refuted", UNSATISFIABLE.
+    let (code, _, err) = causeway(&["solve", "encodings/hanoi.cp", "--solver-args", "--solve-limit=1"]);
+    assert_eq!(code, 2, "{err}");
+}
+
