@@ -1394,14 +1394,26 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
     let (functions, calls) = Handler::new(None, program)?;
     let ctx = Ctx { non: Non, observer: Recorder(obs.clone()), propagator: Non, functions };
     // A control with an observer is never freed by the crate (B1); this runs once per process.
-    let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string()], ctx)?;
+    // The solver is never to search: see `ground` below.
+    let mut ctl = clingo::control_with_context(vec!["--warn=none".to_string(), "--solve-limit=0,0".to_string()], ctx)?;
     add_parts(&mut ctl, program)?;
-    ctl.ground(&[Part::new("base", vec![])?])?;
+    // Each part grounded in a step of its own, ended by a solve call (stopped at once by the
+    // limit), as the search grounds them: grounded in one step, atoms that a later part defines
+    // were left out of the shown atoms (zoo-test4's positions from step 2 on), so clingo counted
+    // fewer histories in the dump than causeway found.
+    let ground = |ctl: GenericControl<_>, part: Part| -> Result<GenericControl<_>, SolveError> {
+        let mut ctl = ctl;
+        ctl.ground(&[part])?;
+        calls.failure()?;
+        let mut h = ctl.solve(SolveMode::empty(), &[])?;
+        h.get()?;
+        Ok(h.close()?)
+    };
+    ctl = ground(ctl, Part::new("base", vec![])?)?;
     for t in 1..=horizon {
-        ctl.ground(&[Part::new("step", vec![Symbol::create_number(t as i32)])?])?;
+        ctl = ground(ctl, Part::new("step", vec![Symbol::create_number(t as i32)])?)?;
     }
-    ctl.ground(&[Part::new("check", vec![Symbol::create_number(horizon as i32)])?])?;
-    calls.failure()?;
+    ctl = ground(ctl, Part::new("check", vec![Symbol::create_number(horizon as i32)])?)?;
     let o = obs.borrow();
     // Auxiliary atoms get a name of their own that no C+ or interface atom can have.
     let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("__aux({a})"));

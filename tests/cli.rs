@@ -548,3 +548,23 @@ fn solver_options_that_would_change_the_answer_are_refused_under_any_spelling() 
     assert_eq!(code, 2, "{err}");
 }
 
+/// The dump grounded every step in one go, and gringo then left atoms that a later part defines
+/// out of the shown atoms: zoo-test4's positions from step 2 on, so clingo counted 4 histories
+/// in the dump where there are 16. Skipped where ../shared is absent.
+#[test]
+fn a_dump_has_the_histories_of_a_domain_whose_atoms_are_defined_in_later_parts() {
+    let zoo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/cplus-examples/cplus2asp/zoo/zoo-test4.cp");
+    if !zoo.exists() {
+        eprintln!("skipped: {} is absent", zoo.display());
+        return;
+    }
+    let path = std::env::temp_dir().join(format!("causeway-dump-zoo-{}.lp", std::process::id()));
+    let (code, out, err) = causeway(&["solve", zoo.to_str().unwrap(), "--models", "0", "--format", "json", "--dump-ground", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!((v["maxstep"].as_u64(), v["model_count"].as_u64()), (Some(3), Some(16)));
+    let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
+    let _ = std::fs::remove_file(&path);
+    let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
+    assert_eq!(models.split_whitespace().nth(2), Some("16"), "{out}");
+}
