@@ -1414,6 +1414,8 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
         ctl = ground(ctl, Part::new("step", vec![Symbol::create_number(t as i32)])?)?;
     }
     ctl = ground(ctl, Part::new("check", vec![Symbol::create_number(horizon as i32)])?)?;
+    // The query of this horizon is on; any other external (an ASP block's) keeps its default, false.
+    let query = query_literal(&ctl, horizon)?.map(|l| l.get_integer() as u32);
     let o = obs.borrow();
     // Auxiliary atoms get a name of their own that no C+ or interface atom can have.
     let name = |a: u32| o.names.get(&a).cloned().unwrap_or_else(|| format!("__aux({a})"));
@@ -1427,7 +1429,7 @@ pub fn ground_program(program: &Program, horizon: u32) -> Result<String, SolveEr
         out.push_str(&format!("#show {f}/{arity}.\n"));
     }
     out.extend(o.facts.iter().map(|f| format!("{f}.\n")));
-    out.extend(o.externals.iter().map(|&a| format!("{}.\n", name(a))));
+    out.extend(o.externals.iter().filter(|&&a| Some(a) == query).map(|&a| format!("{}.\n", name(a))));
     for (choice, head, body) in &o.rules {
         let head: Vec<String> = head.iter().map(|&a| name(a)).collect();
         let head = if *choice { format!("{{ {} }}", head.join("; ")) } else { head.join(" | ") };

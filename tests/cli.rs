@@ -568,3 +568,18 @@ fn a_dump_has_the_histories_of_a_domain_whose_atoms_are_defined_in_later_parts()
     let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
     assert_eq!(models.split_whitespace().nth(2), Some("16"), "{out}");
 }
+
+/// An ASP block's `#external` is false in the search (its default); the dump wrote every
+/// external as a fact, so its constraint made the dumped program unsatisfiable.
+#[test]
+fn a_dump_keeps_an_asp_blocks_external_false() {
+    let path = std::env::temp_dir().join(format!("causeway-dump-external-{}.lp", std::process::id()));
+    let (code, out, err) = causeway(&["solve", "tests/data/asp_external.cp", "--models", "0", "--format", "json", "--dump-ground", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["model_count"], 2);
+    let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
+    let _ = std::fs::remove_file(&path);
+    let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
+    assert_eq!(models.split_whitespace().nth(2), Some("2"), "{out}");
+}
