@@ -43,6 +43,8 @@ pub struct Progress {
     lengths: std::sync::Mutex<(Vec<u32>, Option<u32>)>,
     /// Told of each length shown to have no model, as soon as it is (a listing that streams).
     on_refuted: std::sync::Mutex<Option<OnRefuted>>,
+    /// The cost of each length decided so far, for a report made while clingo grounds.
+    horizons: std::sync::Mutex<Vec<HorizonStats>>,
 }
 
 type OnRefuted = Box<dyn FnMut(u32) + Send>;
@@ -71,6 +73,17 @@ impl Progress {
     fn working_on(&self, t: u32) {
         if let Ok(mut l) = self.lengths.lock() {
             l.1 = Some(t);
+        }
+    }
+
+    /// As [`Stats::horizons`]: the lengths tried so far.
+    pub fn horizons(&self) -> Vec<HorizonStats> {
+        self.horizons.lock().map(|h| h.clone()).unwrap_or_default()
+    }
+
+    fn measured(&self, h: &HorizonStats) {
+        if let Ok(mut hs) = self.horizons.lock() {
+            hs.push(h.clone());
         }
     }
 
@@ -789,6 +802,9 @@ fn horizons<C: ControlCtx>(
                 choices: s.choices - before.2,
                 conflicts: s.conflicts - before.3,
             });
+            if let (Some(p), Some(h)) = (&opts.progress, run.stats.horizons.last()) {
+                p.measured(h);
+            }
             match end {
                 LengthEnd::Interrupted if run.accepted() > 0 => {
                     run.timed_out = true;

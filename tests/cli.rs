@@ -583,3 +583,15 @@ fn a_dump_keeps_an_asp_blocks_external_false() {
     let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
     assert_eq!(models.split_whitespace().nth(2), Some("2"), "{out}");
 }
+
+/// `--stats` adds `clingo` and `horizons` to the JSON; an answer the watchdog prints while
+/// clingo grounds had neither, so a reader of the statistics failed on a timeout alone.
+#[test]
+fn stats_keys_stay_in_a_json_answer_ended_during_grounding() {
+    let (code, out, err) = causeway(&["solve", "tests/data/long_grounding.cp", "--timeout", "0.5", "--format", "json", "--stats"]);
+    assert_eq!(code, 3, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("the JSON answer is printed");
+    assert_eq!(v["result"], "UNKNOWN");
+    let stats = v["stats"].as_object().unwrap();
+    assert!(stats.contains_key("clingo") && stats["horizons"].is_array(), "{out}");
+}

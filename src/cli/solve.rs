@@ -12,7 +12,7 @@ use serde_json::json;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
 use std::time::{Duration, Instant};
 
 #[derive(Args, Debug, Clone)]
@@ -177,6 +177,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     // Before anything is read: reading and translating can take long too (macros, `<->`).
     let progress = Arc::new(Progress::default());
     set_label(args.input.query.as_deref().unwrap_or("0"));
+    STATS.store(args.stats, Ordering::SeqCst);
     on_signal(progress.clone(), start, args.format);
     if let Some(limit) = args.timeout {
         watchdog(Duration::from_secs_f64(limit), start, args.format, progress.clone());
@@ -292,6 +293,8 @@ pub fn exit_code(e: &SolveError) -> u8 {
 
 /// The label of the query being answered, for an answer the watchdog prints.
 static LABEL: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+/// `--stats`, for an answer the watchdog prints.
+static STATS: AtomicBool = AtomicBool::new(false);
 /// SIGINT or SIGTERM, once one has arrived.
 static SIGNAL: AtomicI32 = AtomicI32::new(0);
 
@@ -392,7 +395,16 @@ fn print_unanswered(start: Instant, format: Format, progress: &Progress, ended: 
         shown: 0,
     };
     match format {
-        Format::Json => say!("{}", answer_json(&label, &answer)),
+        Format::Json => {
+            let mut v = answer_json(&label, &answer);
+            // The keys `--stats` adds, as after a search that returned: clingo's statistics
+            // cannot be read while it grounds, the lengths decided before can.
+            if STATS.load(Ordering::SeqCst) {
+                v["stats"]["clingo"] = serde_json::Value::Null;
+                v["stats"]["horizons"] = json!(progress.horizons());
+            }
+            say!("{v}")
+        }
         Format::Text => print_text(&label, &answer, false, ended),
     }
 }
