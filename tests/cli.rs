@@ -595,3 +595,19 @@ fn stats_keys_stay_in_a_json_answer_ended_during_grounding() {
     let stats = v["stats"].as_object().unwrap();
     assert!(stats.contains_key("clingo") && stats["horizons"].is_array(), "{out}");
 }
+
+/// The dump's file was created (emptied) before the description was read: naming an input
+/// file destroyed it. It is refused, and the file stays as it was.
+#[test]
+fn a_ground_program_dump_over_an_input_file_is_refused_and_leaves_it_whole() {
+    let path = std::env::temp_dir().join(format!("causeway-dump-over-input-{}.cp", std::process::id()));
+    let text = std::fs::read_to_string("tests/cplus/counter.cp").unwrap();
+    std::fs::write(&path, &text).unwrap();
+    let p = path.to_str().unwrap();
+    let (code, _, err) = causeway(&["solve", p, "--dump-ground", p]);
+    let after = std::fs::read_to_string(&path).unwrap();
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("would overwrite the input file"), "{err}");
+    assert_eq!(after, text, "the input file was changed");
+}

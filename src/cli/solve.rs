@@ -182,12 +182,18 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
     if let Some(limit) = args.timeout {
         watchdog(Duration::from_secs_f64(limit), start, args.format, progress.clone());
     }
-    // A dump that cannot be written is found out before the search, not after it.
-    if let Some(path) = &args.dump_ground
-        && let Err(e) = std::fs::File::create(path)
-    {
-        eprintln!("causeway: cannot write the ground program to {}: {e}", path.display());
-        return ExitCode::from(EXIT_INPUT);
+    // A dump that cannot be written is found out before the search, not after it; opened
+    // without truncating, and never over an input file (it was emptied before it was read).
+    if let Some(path) = &args.dump_ground {
+        let same = |f: &PathBuf| matches!((std::fs::canonicalize(f), std::fs::canonicalize(path)), (Ok(a), Ok(b)) if a == b);
+        if let Some(f) = args.input.files.iter().find(|f| same(f)) {
+            eprintln!("causeway: --dump-ground {} would overwrite the input file {}", path.display(), f.display());
+            return ExitCode::from(super::EXIT_USAGE);
+        }
+        if let Err(e) = std::fs::OpenOptions::new().append(true).create(true).open(path) {
+            eprintln!("causeway: cannot write the ground program to {}: {e}", path.display());
+            return ExitCode::from(EXIT_INPUT);
+        }
     }
     let p = match prepare(&args.input, &CheckOptions::default(), true) {
         Ok(p) => p,
