@@ -513,3 +513,101 @@ fn perceive_refuses_a_seed_beside_a_captured_cloud() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("zero.ply"), "{err}");
 }
+
+/// clingo reads any unambiguous prefix of a long option, so `--enum=brave` is `--enum-mode=brave`:
+/// it must be refused as the full name is, not change the count (to 7 brave "models" of 64).
+/// Options that change what is counted (other projections) or that stop the search unfinished
+/// (which read as "no history at this length", UNSATISFIABLE) are refused too.
+#[test]
+fn solver_options_that_would_change_the_answer_are_refused_under_any_spelling() {
+    let solve = |sa: &str| causeway(&["solve", "tests/cplus/bounded.cp", "--query", "3", "--models", "0", "--format", "json", "--solver-args", sa]);
+    for (sa, why) in [
+        ("--enum=brave", "consequences are not histories"),
+        ("--enum-m=cautious", "consequences are not histories"),
+        ("--mod=3", "`--models K`"),
+        ("--mode=gringo", "`--models K`"),
+        ("--project=no", "`--project=show`"),
+        ("--proj=project", "`--project=show`"),
+        ("--project", "`--project=show`"),
+        ("--solve-limit=1", "`--timeout S`"),
+        ("--solve=5", "`--timeout S`"),
+        ("-t 2 5", "`5` is no option"),
+    ] {
+        let (code, out, err) = solve(sa);
+        assert_eq!(code, 2, "{sa}: {out}{err}");
+        assert!(err.contains(why) && !err.contains("multiple occurrences"), "{sa}: {err}");
+    }
+    for sa in ["--project=show", "--project=show,1", "--stat", "--war=all", "-t 2", "-t 2,split"] {
+        let (code, out, err) = solve(sa);
+        assert_eq!(code, 0, "{sa}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["model_count"], 64, "{sa}");
+    }
+    // hanoi needs conflicts: under `--solve-limit=1` every length was "refuted", UNSATISFIABLE.
+    let (code, _, err) = causeway(&["solve", "encodings/hanoi.cp", "--solver-args", "--solve-limit=1"]);
+    assert_eq!(code, 2, "{err}");
+}
+
+/// The dump grounded every step in one go, and gringo then left atoms that a later part defines
+/// out of the shown atoms: zoo-test4's positions from step 2 on, so clingo counted 4 histories
+/// in the dump where there are 16. Skipped where ../shared is absent.
+#[test]
+fn a_dump_has_the_histories_of_a_domain_whose_atoms_are_defined_in_later_parts() {
+    let zoo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/cplus-examples/cplus2asp/zoo/zoo-test4.cp");
+    if !zoo.exists() {
+        eprintln!("skipped: {} is absent", zoo.display());
+        return;
+    }
+    let path = std::env::temp_dir().join(format!("causeway-dump-zoo-{}.lp", std::process::id()));
+    let (code, out, err) = causeway(&["solve", zoo.to_str().unwrap(), "--models", "0", "--format", "json", "--dump-ground", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!((v["maxstep"].as_u64(), v["model_count"].as_u64()), (Some(3), Some(16)));
+    let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
+    let _ = std::fs::remove_file(&path);
+    let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
+    assert_eq!(models.split_whitespace().nth(2), Some("16"), "{out}");
+}
+
+/// An ASP block's `#external` is false in the search (its default); the dump wrote every
+/// external as a fact, so its constraint made the dumped program unsatisfiable.
+#[test]
+fn a_dump_keeps_an_asp_blocks_external_false() {
+    let path = std::env::temp_dir().join(format!("causeway-dump-external-{}.lp", std::process::id()));
+    let (code, out, err) = causeway(&["solve", "tests/data/asp_external.cp", "--models", "0", "--format", "json", "--dump-ground", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["model_count"], 2);
+    let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
+    let _ = std::fs::remove_file(&path);
+    let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
+    assert_eq!(models.split_whitespace().nth(2), Some("2"), "{out}");
+}
+
+/// `--stats` adds `clingo` and `horizons` to the JSON; an answer the watchdog prints while
+/// clingo grounds had neither, so a reader of the statistics failed on a timeout alone.
+#[test]
+fn stats_keys_stay_in_a_json_answer_ended_during_grounding() {
+    let (code, out, err) = causeway(&["solve", "tests/data/long_grounding.cp", "--timeout", "0.5", "--format", "json", "--stats"]);
+    assert_eq!(code, 3, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("the JSON answer is printed");
+    assert_eq!(v["result"], "UNKNOWN");
+    let stats = v["stats"].as_object().unwrap();
+    assert!(stats.contains_key("clingo") && stats["horizons"].is_array(), "{out}");
+}
+
+/// The dump's file was created (emptied) before the description was read: naming an input
+/// file destroyed it. It is refused, and the file stays as it was.
+#[test]
+fn a_ground_program_dump_over_an_input_file_is_refused_and_leaves_it_whole() {
+    let path = std::env::temp_dir().join(format!("causeway-dump-over-input-{}.cp", std::process::id()));
+    let text = std::fs::read_to_string("tests/cplus/counter.cp").unwrap();
+    std::fs::write(&path, &text).unwrap();
+    let p = path.to_str().unwrap();
+    let (code, _, err) = causeway(&["solve", p, "--dump-ground", p]);
+    let after = std::fs::read_to_string(&path).unwrap();
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("would overwrite the input file"), "{err}");
+    assert_eq!(after, text, "the input file was changed");
+}
