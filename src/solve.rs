@@ -264,7 +264,8 @@ fn options_error(e: ClingoError, solver_args: &[String]) -> SolveError {
             .map(|(_, a)| format!("`{a}`"))
             .collect();
         if !bare.is_empty() {
-            return SolveError::Options(format!("{} is no option: clingo's options start with - or --", bare.join(", ")));
+            let is = if bare.len() == 1 { "is no option" } else { "are no options" };
+            return SolveError::Options(format!("{} {is}: clingo's options start with - or --", bare.join(", ")));
         }
     }
     SolveError::Options(what.to_string())

@@ -532,12 +532,15 @@ fn solver_options_that_would_change_the_answer_are_refused_under_any_spelling() 
         ("--solve-limit=1", "`--timeout S`"),
         ("--solve=5", "`--timeout S`"),
         ("-t 2 5", "`5` is no option"),
+        ("2 3", "`2`, `3` are no options"),
+        ("'-t 2", "a quote is not closed"),
     ] {
         let (code, out, err) = solve(sa);
         assert_eq!(code, 2, "{sa}: {out}{err}");
         assert!(err.contains(why) && !err.contains("multiple occurrences"), "{sa}: {err}");
     }
-    for sa in ["--project=show", "--project=show,1", "--stat", "--war=all", "-t 2", "-t 2,split"] {
+    // Words split as a shell splits them: a quoted value is one word.
+    for sa in ["--project=show", "--project=show,1", "--stat", "--war=all", "-t 2", "-t 2,split", "--configuration='tweety' '-t' \"2\""] {
         let (code, out, err) = solve(sa);
         assert_eq!(code, 0, "{sa}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();

@@ -52,15 +52,15 @@ pub struct CompareArgs {
     pub externals: bool,
     /// clingo options for both sides, as `solve --solver-args` takes them (`-t 2`,
     /// `--heuristic=Domain`, …).
-    #[arg(long, allow_hyphen_values = true)]
-    pub solver_args: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_parser = super::solver_args)]
+    pub solver_args: Option<super::SolverArgs>,
     /// clingo options for side A only, after --solver-args: compare one encoding under two
     /// solver configurations.
-    #[arg(long, allow_hyphen_values = true)]
-    pub solver_args_a: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_parser = super::solver_args)]
+    pub solver_args_a: Option<super::SolverArgs>,
     /// clingo options for side B only, after --solver-args.
-    #[arg(long, allow_hyphen_values = true)]
-    pub solver_args_b: Option<String>,
+    #[arg(long, allow_hyphen_values = true, value_parser = super::solver_args)]
+    pub solver_args_b: Option<super::SolverArgs>,
     /// Text: add choices and conflicts; JSON: add each side's clingo statistics tree and its
     /// cost per length.
     #[arg(long)]
@@ -167,9 +167,9 @@ fn side(file: &Path, encoding: Option<EncodingArg>, flag: &str) -> Result<Side, 
 /// `--solver-args` and each side's own, refusing what compare must set itself: the number
 /// of models is `--models`, and projection on the interface atoms is how histories are counted.
 fn solver_args(args: &CompareArgs) -> Result<[Vec<String>; 2], String> {
-    let words = |s: &Option<String>| s.as_deref().map(|s| s.split_whitespace().map(String::from).collect::<Vec<_>>()).unwrap_or_default();
+    let words = |s: &Option<super::SolverArgs>| s.clone().unwrap_or_default().0;
     let shared = words(&args.solver_args);
-    let side = |own: &Option<String>| [shared.clone(), words(own)].concat();
+    let side = |own: &Option<super::SolverArgs>| [shared.clone(), words(own)].concat();
     let sides = [side(&args.solver_args_a), side(&args.solver_args_b)];
     for a in sides.iter().flatten() {
         if a.starts_with("--project") {

@@ -62,6 +62,16 @@ enum Command {
     },
 }
 
+/// clingo options given as one string, split as a shell splits words, so that a value with
+/// spaces can be quoted (`--solver-args "--configuration='my file.cfg' -t 2"`).
+#[derive(Clone, Debug, Default)]
+pub struct SolverArgs(pub Vec<String>);
+
+/// `--solver-args` for clap.
+pub fn solver_args(text: &str) -> Result<SolverArgs, String> {
+    shlex::split(text).map(SolverArgs).ok_or_else(|| format!("`{text}`: a quote is not closed"))
+}
+
 /// A time limit in seconds for clap: positive and finite (a `Duration` cannot hold the rest).
 pub fn seconds(text: &str) -> Result<f64, String> {
     let s: f64 = text.parse().map_err(|_| format!("`{text}` is not a number of seconds"))?;

@@ -83,9 +83,10 @@ pub struct SolveArgs {
     /// Write the ground program of the answer's horizon (or the last one tried) to this file.
     #[arg(long, value_name = "FILE")]
     pub dump_ground: Option<PathBuf>,
-    /// Options passed to clingo, e.g. "--heuristic=Domain -t 2".
-    #[arg(long, allow_hyphen_values = true)]
-    pub solver_args: Option<String>,
+    /// Options passed to clingo, e.g. "--heuristic=Domain -t 2" (split as a shell would:
+    /// quote a value with spaces).
+    #[arg(long, allow_hyphen_values = true, value_parser = super::solver_args)]
+    pub solver_args: Option<super::SolverArgs>,
 }
 
 #[derive(Args, Debug)]
@@ -208,7 +209,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
             return ExitCode::from(super::EXIT_USAGE);
         }
     };
-    let solver_args = args.solver_args.as_deref().map(|s| s.split_whitespace().map(String::from).collect()).unwrap_or_default();
+    let solver_args = args.solver_args.clone().unwrap_or_default().0;
     let opts = SolveOptions {
         models: args.models,
         maxstep,
