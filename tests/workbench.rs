@@ -195,3 +195,40 @@ fn nothing_to_test_is_a_usage_error_naming_the_paths() {
     assert!(stderr.contains(&format!("no case in {} matches the filter `no such case`", dir.join("lamps.cp").display())), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_case_reached_twice_runs_once_and_a_symlink_loop_ends() {
+    // A path given twice (or a folder and a file in it, or a symbolic link to either) ran its
+    // cases twice, and `--update` then edited one expected.json entry twice, writing bad JSON; a
+    // symbolic link back up the tree made discovery loop forever.
+    let dir = scratch("twice", &[("cplus/lamps.cp", "lamps.cp")]);
+    std::fs::create_dir(dir.join("sub")).unwrap();
+    std::os::unix::fs::symlink("..", dir.join("sub/up")).unwrap();
+    std::os::unix::fs::symlink("lamps.cp", dir.join("alias.cp")).unwrap();
+    let json = dir.join("expected.json");
+    std::fs::write(&json, "[\n  {\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"UNSATISFIABLE\"}\n]\n").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .args(["test", "--update"])
+        .args([&dir, &dir.join("lamps.cp"), &json, &json])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t0.elapsed().as_secs() > 60 {
+            child.kill().unwrap();
+            panic!("causeway test did not end");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("4 passed, 1 failed\nupdated the expectations of 1 case(s)"), "{stdout}");
+    let text = std::fs::read_to_string(&json).unwrap();
+    assert_eq!(text, "[\n  {\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\", \"maxstep\": 2}\n]\n");
+    let (out, stdout) = test(&[], &dir);
+    assert!(out.status.success(), "{stdout}");
+    assert_eq!(stdout.lines().last(), Some("5 passed, 0 failed"), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

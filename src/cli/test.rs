@@ -3,7 +3,7 @@
 
 use super::output::say;
 use super::EXIT_INPUT;
-use crate::workbench::discover::discover;
+use crate::workbench::discover::{dedup, discover};
 use crate::workbench::runner::{RunOptions, run_all};
 use crate::workbench::update::update;
 use clap::Args;
@@ -51,6 +51,7 @@ pub fn run(args: TestArgs) -> ExitCode {
         );
         return ExitCode::from(super::EXIT_USAGE);
     }
+    let mut cases = dedup(cases);
     if let Some(f) = &args.filter {
         cases.retain(|c| c.name.contains(f.as_str()));
         if cases.is_empty() {

@@ -4,6 +4,7 @@
 use super::case::{Case, Check, Origin};
 use super::expect::{Directive, QueryExpect, parse_directives};
 use serde_json::Value;
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 /// All cases under `path` (a folder or a file), in a stable order (folders walked sorted). Finding
@@ -11,7 +12,7 @@ use std::path::{Path, PathBuf};
 pub fn discover(path: &Path) -> Result<Vec<Case>, String> {
     let mut cases = Vec::new();
     if path.is_dir() {
-        walk(path, &mut cases)?;
+        walk(path, &mut HashSet::new(), &mut cases)?;
     } else if path.is_file() {
         file(path, &mut cases)?;
     } else {
@@ -20,7 +21,13 @@ pub fn discover(path: &Path) -> Result<Vec<Case>, String> {
     Ok(cases)
 }
 
-fn walk(dir: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
+/// `visited` holds the real paths of the folders walked so far: a symbolic link back up the tree
+/// would make the walk endless, and one to a folder already walked would find its cases twice.
+fn walk(dir: &Path, visited: &mut HashSet<PathBuf>, cases: &mut Vec<Case>) -> Result<(), String> {
+    let real = dir.canonicalize().map_err(|e| format!("{}: {e}", dir.display()))?;
+    if !visited.insert(real) {
+        return Ok(());
+    }
     let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| format!("{}: {e}", dir.display()))?
         .map(|e| e.map(|e| e.path()).map_err(|e| format!("{}: {e}", dir.display())))
@@ -28,12 +35,29 @@ fn walk(dir: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
     entries.sort();
     for p in entries {
         if p.is_dir() {
-            walk(&p, cases)?;
+            walk(&p, visited, cases)?;
         } else {
             file(&p, cases)?;
         }
     }
     Ok(())
+}
+
+/// The cases found more than once (a path given twice, a folder and a file in it, a symbolic
+/// link to a file or folder also reached otherwise) run once, where they were first found: run
+/// twice they would count twice, and `--update` would edit one expectation twice.
+pub fn dedup(cases: Vec<Case>) -> Vec<Case> {
+    let mut seen = HashSet::new();
+    cases
+        .into_iter()
+        .filter(|c| {
+            let (file, at) = match &c.origin {
+                Origin::Comment { file, line } => (file, (false, line.unwrap_or(0))),
+                Origin::Json { file, index } => (file, (true, *index)),
+            };
+            seen.insert((file.canonicalize().unwrap_or_else(|_| file.clone()), at))
+        })
+        .collect()
 }
 
 fn file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
