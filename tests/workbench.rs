@@ -232,3 +232,29 @@ fn a_case_reached_twice_runs_once_and_a_symlink_loop_ends() {
     assert_eq!(stdout.lines().last(), Some("5 passed, 0 failed"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_directive_is_not_lost_to_a_byte_order_mark_or_a_missing_colon() {
+    // A directive on the first line of a file with a byte-order mark was not one (the mark
+    // stood before its `%`), and a directive's name without its colon right after it
+    // (`% expect-error 3:8 x`, `% expect : query …`) was taken for prose: both skipped silently.
+    let dir = scratch("bom", &[]);
+    let file = dir.join("bom.cp");
+    let body = ":- sorts loc.\ncaused g.\n";
+    std::fs::write(&file, format!("\u{feff}% expect-error: 1:1 placeholder\n{body}")).unwrap();
+    let (out, stdout) = test(&["--update"], &file);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("- error 1:1 placeholder"), "{stdout}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), format!("\u{feff}% expect-error: 3:8 undeclared identifier `g`\n{body}"));
+    let (out, stdout) = test(&[], &file);
+    assert!(out.status.success(), "{stdout}");
+
+    for typo in ["% expect-error 2:8 undeclared", "% expect : query 0: SATISFIABLE", "%expect-warning 2:8 x"] {
+        std::fs::write(&file, format!("{body}{typo}\n")).unwrap();
+        let (out, stdout) = test(&[], &file);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{typo}: {stdout}{stderr}");
+        assert!(stderr.contains(&format!("{}:3:", file.display())) && stderr.contains("must be followed by `:`"), "{typo}: {stderr}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -58,17 +58,27 @@ pub struct Located {
 }
 
 const PREFIX: &str = "expect";
+const NAMES: [&str; 4] = ["expect", "expect-error", "expect-warning", "expect-flags"];
 
 /// All directives in a file's text. A `%` comment line whose first word starts with `expect`
-/// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored.
+/// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored;
+/// so is a directive's name whose `:` is missing or set apart (`% expect-error 3:1 x`,
+/// `% expect : query …`). A byte-order mark before the first line is not part of it.
 pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, String)> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut out = Vec::new();
     for (i, (raw, _)) in lines_with_endings(text).enumerate() {
         let line = i + 1;
         let Some(body) = raw.trim_start().strip_prefix('%') else { continue };
         let body = body.trim_start();
-        let Some((keyword, rest)) = body.split_once(':') else { continue };
-        if !keyword.starts_with(PREFIX) || keyword.contains(char::is_whitespace) {
+        let Some((keyword, rest)) = body.split_once(':').filter(|(k, _)| !k.contains(char::is_whitespace)) else {
+            let first = body.split(|c: char| c.is_whitespace() || c == ':').next().unwrap_or("");
+            if NAMES.contains(&first) {
+                return Err((line, format!("`{first}` must be followed by `:` (`% {first}: …`)")));
+            }
+            continue;
+        };
+        if !keyword.starts_with(PREFIX) {
             continue;
         }
         let rest = rest.trim();
@@ -226,6 +236,9 @@ mod tests {
             "% expect: query 0: UNSATISFIABLE maxstep 3",
             "% expect: query 0: SATISFIABLE maxstep",
             "% expect-eror: 1:1 x",
+            "% expect-error 1:1 x",
+            "% expect : query 0: SATISFIABLE",
+            "% expect query 0: SATISFIABLE",
         ] {
             let err = parse_directives(&format!("a.\n{bad}\n")).unwrap_err();
             assert_eq!(err.0, 2, "{bad}");

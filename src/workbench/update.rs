@@ -35,6 +35,11 @@ pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<String>, Str
 
 fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
     let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    // A byte-order mark stays where it is, before the first line, whatever that line becomes.
+    let (bom, text) = match text.strip_prefix('\u{feff}') {
+        Some(rest) => ("\u{feff}", rest.to_string()),
+        None => ("", text),
+    };
     let directives = parse_directives(&text).map_err(|(line, msg)| format!("{}:{line}: {msg}", file.display()))?;
     // Only expectation lines change: every line keeps its own ending (LF, CRLF or CR), new lines
     // take the file's first one, and a file without a final line ending stays without one.
@@ -84,7 +89,8 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Str
         lines.splice(at - 1..at - 1, fresh);
     }
     let lines: Vec<(String, &str)> = lines.into_iter().flatten().collect();
-    let mut out = String::with_capacity(text.len());
+    let mut out = String::with_capacity(text.len() + bom.len());
+    out.push_str(bom);
     for (i, (content, own)) in lines.iter().enumerate() {
         out.push_str(content);
         out.push_str(match (i + 1 == lines.len(), own.is_empty()) {
