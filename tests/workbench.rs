@@ -258,3 +258,18 @@ fn a_directive_is_not_lost_to_a_byte_order_mark_or_a_missing_colon() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_writes_nothing_for_a_query_that_gave_no_answer() {
+    // The query's expectation stayed, but the bad input's error was written beside it as an
+    // `expect-error:` line: a file expecting an error and an answer at once, which never passes.
+    let dir = scratch("no-answer", &[]);
+    let file = dir.join("bad.cp");
+    let text = ":- sorts loc.\ncaused g.\n:- query label :: 0; maxstep :: 1.\n% expect: query 0: SATISFIABLE\n";
+    std::fs::write(&file, text).unwrap();
+    let (out, stdout) = test(&["--update"], &file);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("updated the expectations of 0 case(s)\nnot updated (the run gave no answer): "), "{stdout}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

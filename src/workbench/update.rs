@@ -6,7 +6,7 @@ use super::case::{Case, Check, Origin};
 use crate::diag::lines_with_endings;
 use super::expect::{Directive, comment_line, parse_directives};
 use super::json_edit::set_members;
-use super::outcome::{Diff, diag_diff, observed};
+use super::outcome::{Diff, Exit, diag_diff, observed};
 use super::runner::CaseResult;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -52,20 +52,32 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Str
             Check::Query { diags: Some(d), .. } | Check::Diagnostics(d) => d,
             Check::Query { diags: None, .. } => unreachable!("comment cases always check diagnostics"),
         };
+        // A run that gave no answer (bad input, a crash, the time limit) writes nothing, not even
+        // its diagnostics: they are the failure's, and beside the query's expectation they would
+        // state an error and an answer at once, a case that can never pass.
+        let got = match &case.check {
+            Check::Query { expect, .. } => match r.actual.answer.as_ref().map(|a| observed(expect, a)) {
+                Some(Ok(got)) => Some(got),
+                _ => {
+                    stuck.push(case.name.clone());
+                    continue;
+                }
+            },
+            Check::Diagnostics(_) if !matches!(r.actual.exit, Exit::Code(0 | 1)) => {
+                stuck.push(case.name.clone());
+                continue;
+            }
+            Check::Diagnostics(_) => None,
+        };
         let mut d = Diff::default();
         diag_diff(expected, &r.actual.diags, &mut d);
         if !d.is_empty() {
             new_diags = Some(r.actual.diags.clone());
         }
-        if let (Check::Query { expect, .. }, Some(line)) = (&case.check, origin_line(case)) {
-            match r.actual.answer.as_ref().map(|a| observed(expect, a)) {
-                Some(Ok(got)) => {
-                    if let Some((content, _)) = &mut lines[line - 1] {
-                        *content = comment_line(&Directive::Query(got));
-                    }
-                }
-                _ => stuck.push(case.name.clone()),
-            }
+        if let (Some(got), Some(line)) = (got, origin_line(case))
+            && let Some((content, _)) = &mut lines[line - 1]
+        {
+            *content = comment_line(&Directive::Query(got));
         }
     }
     if let Some(diags) = new_diags {
