@@ -115,7 +115,7 @@ fn bad_input_names_the_file_and_line() {
     let (out, _) = test(&[], &dir);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains("lamps.cp:15: bad result `UNSAT`"), "{stderr}");
+    assert!(stderr.contains("lamps.cp:15:3: bad result `UNSAT`"), "{stderr}");
 
     std::fs::write(dir.join("lamps.cp"), "").unwrap();
     std::fs::write(dir.join("expected.json"), "[{\"files\": [\"lamps.cp\"],\n \"query\": }]").unwrap();
@@ -271,5 +271,33 @@ fn update_writes_nothing_for_a_query_that_gave_no_answer() {
     assert_eq!(out.status.code(), Some(1), "{stdout}");
     assert!(stdout.contains("updated the expectations of 0 case(s)\nnot updated (the run gave no answer): "), "{stdout}");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_bad_expectation_is_located_at_its_line_and_column() {
+    // Errors in expectation comments named the line only, and those in an expected.json entry
+    // (a value of the wrong type) named neither line nor column.
+    let dir = scratch("located", &[("cplus/lamps.cp", "lamps.cp")]);
+    let run = |p: &Path| {
+        let (out, _) = test(&[], p);
+        assert_eq!(out.status.code(), Some(1));
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    edit(&dir.join("lamps.cp"), "% expect: query 1: UNSATISFIABLE", "%  expect-eror: query 1: UNSATISFIABLE");
+    let stderr = run(&dir.join("lamps.cp"));
+    assert!(stderr.contains(&format!("{}:15:4: unknown directive `expect-eror:`", dir.join("lamps.cp").display())), "{stderr}");
+    let json = dir.join("expected.json");
+    for (text, want) in [
+        ("[\n  {\"files\": [\"lamps.cp\"],\n   \"query\": \"0\", \"result\": \"SAT\"}\n]\n", ":3:28: entry 0: \"result\" must be"),
+        ("[{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\"},\r\n {\"files\": [\"lamps.cp\"], \"query\": \"1\", \"result\": \"SATISFIABLE\", \"maxstep\": \"2\"}]", ":2:76: entry 1: \"maxstep\" must be"),
+        ("[\n {\"query\": \"0\", \"result\": \"UNSATISFIABLE\"}\n]", ":2:2: entry 0: \"files\" must be"),
+        ("\n{\"files\": []}\n", ":2:1: expected a list of entries"),
+        ("[\n", ":2:1: bad JSON"),
+    ] {
+        std::fs::write(&json, text).unwrap();
+        let stderr = run(&json);
+        assert!(stderr.contains(&format!("{}{want}", json.display())), "{text}: {stderr}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -3,6 +3,8 @@
 
 use super::case::{Case, Check, Origin};
 use super::expect::{Directive, QueryExpect, parse_directives};
+use super::json_edit::element_positions;
+use crate::diag::line_col;
 use serde_json::Value;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -80,7 +82,7 @@ fn parent(p: &Path) -> PathBuf {
 fn cp_file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
     let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
     let text = String::from_utf8_lossy(&bytes);
-    let directives = parse_directives(&text).map_err(|(line, msg)| format!("{}:{line}: {msg}", p.display()))?;
+    let directives = parse_directives(&text).map_err(|(line, col, msg)| format!("{}:{line}:{col}: {msg}", p.display()))?;
     let mut flags = Vec::new();
     let mut diags = Vec::new();
     let mut queries: Vec<(usize, QueryExpect)> = Vec::new();
@@ -90,7 +92,7 @@ fn cp_file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
             Directive::Diag(e) => diags.push(e),
             Directive::Query(q) => {
                 if queries.iter().any(|(_, o)| o.label == q.label) {
-                    return Err(format!("{}:{}: a second expectation for query {}", p.display(), d.line, q.label));
+                    return Err(format!("{}:{}:{}: a second expectation for query {}", p.display(), d.line, d.col, q.label));
                 }
                 queries.push((d.line, q));
             }
@@ -120,35 +122,47 @@ fn cp_file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
 
 fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
     let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-    let v: Value = serde_json::from_str(&text).map_err(|e| format!("{}:{}:{}: bad JSON: {e}", p.display(), e.line(), e.column()))?;
-    let entries = v.as_array().ok_or_else(|| format!("{}: expected a list of entries", p.display()))?;
+    // serde's column is 0 at the start of a line (the end of a file after its last newline).
+    let v: Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}:{}:{}: bad JSON: {e}", p.display(), e.line(), e.column().max(1)))?;
+    // A bad entry is located at the value at fault, or at the entry where the value is missing.
+    let positions = element_positions(&text).unwrap_or_default();
+    let at = |offset: usize| {
+        let (line, col) = line_col(&text, offset);
+        format!("{}:{line}:{col}", p.display())
+    };
+    let entries = v.as_array().ok_or_else(|| format!("{}: expected a list of entries", at(text.len() - text.trim_start().len())))?;
     for (index, e) in entries.iter().enumerate() {
-        let bad = |what: &str| format!("{}: entry {index}: {what}", p.display());
+        let bad_at = |key: &str, what: &str| {
+            let offset = positions.get(index).map(|(start, members)| members.iter().find(|(k, _)| k == key).map_or(*start, |m| m.1));
+            let place = offset.map_or_else(|| p.display().to_string(), |o| at(o));
+            format!("{place}: entry {index}: {what}")
+        };
         let files: Vec<String> = e
             .get("files")
             .and_then(Value::as_array)
             .filter(|f| !f.is_empty())
             .and_then(|f| f.iter().map(|x| x.as_str().map(String::from)).collect())
-            .ok_or_else(|| bad("\"files\" must be a non-empty list of strings"))?;
+            .ok_or_else(|| bad_at("files", "\"files\" must be a non-empty list of strings"))?;
         let label = match e.get("query") {
             Some(Value::String(s)) => s.clone(),
             Some(Value::Number(n)) => n.to_string(),
-            _ => return Err(bad("\"query\" must be a string")),
+            _ => return Err(bad_at("query", "\"query\" must be a string")),
         };
         let satisfiable = match e.get("result").and_then(Value::as_str) {
             Some("SATISFIABLE") => true,
             Some("UNSATISFIABLE") => false,
-            _ => return Err(bad("\"result\" must be \"SATISFIABLE\" or \"UNSATISFIABLE\"")),
+            _ => return Err(bad_at("result", "\"result\" must be \"SATISFIABLE\" or \"UNSATISFIABLE\"")),
         };
         let number = |key: &str| -> Result<Option<u64>, String> {
             match e.get(key) {
                 None | Some(Value::Null) => Ok(None),
-                Some(v) => v.as_u64().map(Some).ok_or_else(|| bad(&format!("\"{key}\" must be a non-negative integer or null"))),
+                Some(v) => v.as_u64().map(Some).ok_or_else(|| bad_at(key, &format!("\"{key}\" must be a non-negative integer or null"))),
             }
         };
         // As in conformance.py: maxstep and model counts are checked for satisfiable entries.
         let (maxstep, models) = if satisfiable {
-            let maxstep = number("maxstep")?.map(|m| u32::try_from(m).map_err(|_| bad("\"maxstep\" is too large"))).transpose()?;
+            let maxstep = number("maxstep")?.map(|m| u32::try_from(m).map_err(|_| bad_at("maxstep", "\"maxstep\" is too large"))).transpose()?;
             (maxstep, number("model_count")?.map(|n| n as usize))
         } else {
             (None, None)

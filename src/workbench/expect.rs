@@ -50,10 +50,11 @@ pub enum Directive {
     Flags(Vec<String>),
 }
 
-/// A directive and the 1-based line it is on.
+/// A directive, the 1-based line it is on and the (byte) column of its name.
 #[derive(Clone, Debug)]
 pub struct Located {
     pub line: usize,
+    pub col: usize,
     pub directive: Directive,
 }
 
@@ -63,18 +64,20 @@ const NAMES: [&str; 4] = ["expect", "expect-error", "expect-warning", "expect-fl
 /// All directives in a file's text. A `%` comment line whose first word starts with `expect`
 /// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored;
 /// so is a directive's name whose `:` is missing or set apart (`% expect-error 3:1 x`,
-/// `% expect : query …`). A byte-order mark before the first line is not part of it.
-pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, String)> {
+/// `% expect : query …`). A byte-order mark before the first line is not part of it. An error
+/// is located at the directive's name: `(line, column, message)`.
+pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, usize, String)> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut out = Vec::new();
     for (i, (raw, _)) in lines_with_endings(text).enumerate() {
         let line = i + 1;
         let Some(body) = raw.trim_start().strip_prefix('%') else { continue };
         let body = body.trim_start();
+        let col = raw.len() - body.len() + 1;
         let Some((keyword, rest)) = body.split_once(':').filter(|(k, _)| !k.contains(char::is_whitespace)) else {
             let first = body.split(|c: char| c.is_whitespace() || c == ':').next().unwrap_or("");
             if NAMES.contains(&first) {
-                return Err((line, format!("`{first}` must be followed by `:` (`% {first}: …`)")));
+                return Err((line, col, format!("`{first}` must be followed by `:` (`% {first}: …`)")));
             }
             continue;
         };
@@ -83,18 +86,19 @@ pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, String)> {
         }
         let rest = rest.trim();
         let directive = match keyword {
-            "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, e))?),
+            "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, col, e))?),
             "expect-error" => Directive::Diag(parse_diag(Level::Error, rest)),
             "expect-warning" => Directive::Diag(parse_diag(Level::Warning, rest)),
             "expect-flags" => Directive::Flags(rest.split_whitespace().map(String::from).collect()),
             other => {
                 return Err((
                     line,
+                    col,
                     format!("unknown directive `{other}:`; expected expect:, expect-error:, expect-warning: or expect-flags:"),
                 ));
             }
         };
-        out.push(Located { line, directive });
+        out.push(Located { line, col, directive });
     }
     Ok(out)
 }
@@ -242,6 +246,7 @@ mod tests {
         ] {
             let err = parse_directives(&format!("a.\n{bad}\n")).unwrap_err();
             assert_eq!(err.0, 2, "{bad}");
+            assert_eq!(err.1, bad.find("exp").unwrap() + 1, "{bad}");
         }
     }
 }

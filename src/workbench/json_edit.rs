@@ -39,6 +39,28 @@ pub fn set_members(text: &str, edits: &[(usize, &str, String)]) -> Result<String
     Ok(out)
 }
 
+/// Where each element of the top-level array starts (a byte offset), and for an object where
+/// each member's value starts, so that discovery can locate a bad entry or value.
+pub fn element_positions(text: &str) -> Result<Vec<(usize, Vec<(String, usize)>)>, String> {
+    let b = text.as_bytes();
+    let mut i = skip_space(b, 0);
+    if b.get(i) != Some(&b'[') {
+        return Err("not a JSON array".into());
+    }
+    let mut out = Vec::new();
+    i = skip_space(b, i + 1);
+    while i < b.len() && b[i] != b']' {
+        let end = value_end(b, i)?;
+        let members = if b[i] == b'{' { object(b, i)?.members.into_iter().map(|(k, v)| (k, v.start)).collect() } else { Vec::new() };
+        out.push((i, members));
+        i = skip_space(b, end);
+        if b.get(i) == Some(&b',') {
+            i = skip_space(b, i + 1);
+        }
+    }
+    Ok(out)
+}
+
 /// The objects of a top-level array, in order (discovery has refused other elements).
 fn entries(b: &[u8]) -> Result<Vec<Entry>, String> {
     let mut i = skip_space(b, 0);

@@ -40,7 +40,7 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Str
         Some(rest) => ("\u{feff}", rest.to_string()),
         None => ("", text),
     };
-    let directives = parse_directives(&text).map_err(|(line, msg)| format!("{}:{line}: {msg}", file.display()))?;
+    let directives = parse_directives(&text).map_err(|(line, col, msg)| format!("{}:{line}:{col}: {msg}", file.display()))?;
     // Only expectation lines change: every line keeps its own ending (LF, CRLF or CR), new lines
     // take the file's first one, and a file without a final line ending stays without one.
     let ending = lines_with_endings(&text).map(|(_, e)| e).find(|e| !e.is_empty()).unwrap_or("\n");
