@@ -301,3 +301,23 @@ fn a_bad_expectation_is_located_at_its_line_and_column() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_misspelt_key_of_an_expected_json_entry_is_an_error() {
+    // `"modelcount": 3` was ignored like any member of the user's own, so the model count went
+    // unchecked and the case passed.
+    let dir = scratch("misspelt", &[("cplus/lamps.cp", "lamps.cp")]);
+    let json = dir.join("expected.json");
+    for (key, near) in [("modelcount", "model_count"), ("Maxstep", "maxstep"), ("result ", "result"), ("file", "files")] {
+        std::fs::write(&json, format!("[{{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\", \"{key}\": 3}}]")).unwrap();
+        let (out, stdout) = test(&[], &json);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{key}: {stdout}");
+        assert!(stderr.contains(&format!("entry 0: unknown key \"{key}\"; did you mean \"{near}\"?")), "{key}: {stderr}");
+    }
+    // The user's own members stay theirs.
+    std::fs::write(&json, "[{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\", \"basis\": \"D\", \"note\": \"x\"}]").unwrap();
+    let (out, stdout) = test(&[], &json);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -144,6 +144,13 @@ fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
             .filter(|f| !f.is_empty())
             .and_then(|f| f.iter().map(|x| x.as_str().map(String::from)).collect())
             .ok_or_else(|| bad_at("files", "\"files\" must be a non-empty list of strings"))?;
+        // Members of the user's own (`basis`, `note`) are ignored, but not one a slip away from a
+        // key the runner reads: `modelcount` would leave the model count unchecked.
+        if let Some(members) = e.as_object()
+            && let Some((key, near)) = members.keys().find_map(|k| misspelt(k).map(|near| (k, near)))
+        {
+            return Err(bad_at(key, &format!("unknown key \"{key}\"; did you mean \"{near}\"?")));
+        }
         let label = match e.get("query") {
             Some(Value::String(s)) => s.clone(),
             Some(Value::Number(n)) => n.to_string(),
@@ -177,4 +184,30 @@ fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
         });
     }
     Ok(())
+}
+
+/// The key of an entry that `key` looks like a slip of (case, `_` or `-`, up to two letters).
+fn misspelt(key: &str) -> Option<&'static str> {
+    const KEYS: [&str; 5] = ["files", "query", "result", "maxstep", "model_count"];
+    let norm = |k: &str| k.chars().filter(|c| !matches!(c, '_' | '-' | ' ')).flat_map(char::to_lowercase).collect::<Vec<char>>();
+    if KEYS.contains(&key) {
+        return None;
+    }
+    let k = norm(key);
+    KEYS.into_iter().find(|known| edit_distance(&k, &norm(known)) <= 2)
+}
+
+/// Levenshtein distance.
+fn edit_distance(a: &[char], b: &[char]) -> usize {
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let next = (diagonal + usize::from(ca != cb)).min(row[j] + 1).min(row[j + 1] + 1);
+            diagonal = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
 }
