@@ -22,6 +22,26 @@ fn test(args: &[&str], dir: &Path) -> (Output, String) {
     (out, stdout)
 }
 
+/// `causeway test ARGS`, failed if it has not ended after a minute (instead of hanging the suite).
+fn test_within_a_minute(args: &[&std::ffi::OsStr]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .arg("test")
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t0.elapsed().as_secs() > 60 {
+            child.kill().unwrap();
+            panic!("causeway test {args:?} did not end");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
 fn edit(path: &Path, from: &str, to: &str) {
     let text = std::fs::read_to_string(path).unwrap();
     assert!(text.contains(from), "{from} not in {}", path.display());
@@ -207,21 +227,7 @@ fn a_case_reached_twice_runs_once_and_a_symlink_loop_ends() {
     std::os::unix::fs::symlink("lamps.cp", dir.join("alias.cp")).unwrap();
     let json = dir.join("expected.json");
     std::fs::write(&json, "[\n  {\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"UNSATISFIABLE\"}\n]\n").unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_causeway"))
-        .args(["test", "--update"])
-        .args([&dir, &dir.join("lamps.cp"), &json, &json])
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let t0 = std::time::Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if t0.elapsed().as_secs() > 60 {
-            child.kill().unwrap();
-            panic!("causeway test did not end");
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    let out = child.wait_with_output().unwrap();
+    let out = test_within_a_minute(&["--update".as_ref(), dir.as_os_str(), dir.join("lamps.cp").as_os_str(), json.as_os_str(), json.as_os_str()]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{stdout}");
     assert!(stdout.contains("4 passed, 1 failed\nupdated the expectations of 1 case(s)"), "{stdout}");
@@ -319,5 +325,21 @@ fn a_misspelt_key_of_an_expected_json_entry_is_an_error() {
     std::fs::write(&json, "[{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\", \"basis\": \"D\", \"note\": \"x\"}]").unwrap();
     let (out, stdout) = test(&[], &json);
     assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_dangling_link_or_a_pipe_in_a_folder_is_not_a_case() {
+    // Emacs keeps a dangling symbolic link `.#lamps.cp` beside a file being edited: the whole
+    // run stopped at it with "No such file or directory" (exit 1); a pipe named `*.cp` made
+    // discovery wait for a writer forever.
+    let dir = scratch("dangling", &[("cplus/lamps.cp", "lamps.cp")]);
+    std::os::unix::fs::symlink("user@host.1234:1700000000", dir.join(".#lamps.cp")).unwrap();
+    let fifo = std::ffi::CString::new(dir.join("pipe.cp").into_os_string().into_encoded_bytes()).unwrap();
+    assert_eq!(unsafe { libc::mkfifo(fifo.as_ptr(), 0o644) }, 0);
+    let out = test_within_a_minute(&[dir.as_os_str()]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(stdout.lines().last(), Some("4 passed, 0 failed"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -36,9 +36,12 @@ fn walk(dir: &Path, visited: &mut HashSet<PathBuf>, cases: &mut Vec<Case>) -> Re
         .collect::<Result<_, _>>()?;
     entries.sort();
     for p in entries {
+        // Neither a file nor a folder: a dangling symbolic link (the lock `.#name.cp` an editor
+        // keeps beside a file being edited), a pipe or a socket, which reading would fail on or
+        // block.
         if p.is_dir() {
             walk(&p, visited, cases)?;
-        } else {
+        } else if p.is_file() {
             file(&p, cases)?;
         }
     }
