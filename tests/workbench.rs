@@ -343,3 +343,20 @@ fn a_dangling_link_or_a_pipe_in_a_folder_is_not_a_case() {
     assert_eq!(stdout.lines().last(), Some("4 passed, 0 failed"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_round_trips_a_diagnostic_in_an_included_file_whose_name_has_a_space() {
+    // `--update` wrote `% expect-warning: my inc.cp:3:1 …`, which read back as a diagnostic
+    // without a location (the location was taken to be the first word, `my`), so the case
+    // failed again after the update, with the same line on both sides of the diff.
+    let dir = scratch("space", &[]);
+    std::fs::write(dir.join("my inc.cp"), ":- sorts loc.\n:- objects a :: loc.\n:- constants f :: inertialFluent(loc)").unwrap();
+    let main = dir.join("main.cp");
+    std::fs::write(&main, ":- include 'my inc.cp'.\n% expect-error: 1:1 placeholder\n").unwrap();
+    let (out, stdout) = test(&["--update"], &main);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(std::fs::read_to_string(&main).unwrap().contains("% expect-warning: my inc.cp:3:1 incomplete statement"));
+    let (out, stdout) = test(&[], &main);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

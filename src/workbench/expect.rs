@@ -133,10 +133,12 @@ fn parse_query(s: &str) -> Result<QueryExpect, String> {
     Ok(q)
 }
 
+/// The location is the words up to the first one with a `:` in it, so that a file name with
+/// spaces (`my inc.cp:3:1`), which `--update` writes as it is, reads back.
 fn parse_diag(level: Level, s: &str) -> DiagExpect {
-    let (first, text) = s.split_once(char::is_whitespace).unwrap_or((s, ""));
-    match parse_location(first) {
-        Some(at) => DiagExpect { level, at: Some(at), text: text.trim().to_string() },
+    let end = s.find(':').map_or(0, |colon| s[colon..].find(char::is_whitespace).map_or(s.len(), |w| colon + w));
+    match parse_location(&s[..end]) {
+        Some(at) => DiagExpect { level, at: Some(at), text: s[end..].trim().to_string() },
         None => DiagExpect { level, at: None, text: s.to_string() },
     }
 }
@@ -208,17 +210,19 @@ mod tests {
                     %expect: query late: UNSATISFIABLE\n\
                     % expect-error: 3:5 undeclared `x`\n\
                     % expect-warning: inc.cp:1:2 skipped\n\
+                    % expect-warning: my inc.cp:1:2 skipped\n\
                     % expect-error: no query\n\
                     % expect-flags: --strict\n";
         let ds = parse_directives(text).unwrap();
-        assert_eq!(ds.len(), 6);
+        assert_eq!(ds.len(), 7);
         assert_eq!(ds[0].line, 2);
         let lines: Vec<String> = ds.iter().map(|d| comment_line(&d.directive)).collect();
         assert_eq!(lines[0], "% expect: query 0: SATISFIABLE maxstep 4 models 1");
         assert_eq!(lines[1], "% expect: query late: UNSATISFIABLE");
         assert_eq!(lines[2], "% expect-error: 3:5 undeclared `x`");
         assert_eq!(lines[3], "% expect-warning: inc.cp:1:2 skipped");
-        assert_eq!(lines[4], "% expect-error: no query");
+        assert_eq!(lines[4], "% expect-warning: my inc.cp:1:2 skipped");
+        assert_eq!(lines[5], "% expect-error: no query");
         for (d, l) in ds.iter().zip(&lines) {
             assert_eq!(parse_directives(l).unwrap()[0].directive, d.directive);
         }
