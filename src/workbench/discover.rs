@@ -138,7 +138,7 @@ fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
     for (index, e) in entries.iter().enumerate() {
         let bad_at = |key: &str, what: &str| {
             let offset = positions.get(index).map(|(start, members)| members.iter().find(|(k, _)| k == key).map_or(*start, |m| m.1));
-            let place = offset.map_or_else(|| p.display().to_string(), |o| at(o));
+            let place = offset.map_or_else(|| p.display().to_string(), &at);
             format!("{place}: entry {index}: {what}")
         };
         let files: Vec<String> = e

@@ -39,9 +39,12 @@ pub fn set_members(text: &str, edits: &[(usize, &str, String)]) -> Result<String
     Ok(out)
 }
 
+/// An element's offset, and its members' keys with the offsets of their values.
+pub type ElementAt = (usize, Vec<(String, usize)>);
+
 /// Where each element of the top-level array starts (a byte offset), and for an object where
 /// each member's value starts, so that discovery can locate a bad entry or value.
-pub fn element_positions(text: &str) -> Result<Vec<(usize, Vec<(String, usize)>)>, String> {
+pub fn element_positions(text: &str) -> Result<Vec<ElementAt>, String> {
     let b = text.as_bytes();
     let mut i = skip_space(b, 0);
     if b.get(i) != Some(&b'[') {
