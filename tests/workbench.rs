@@ -360,3 +360,19 @@ fn update_round_trips_a_diagnostic_in_an_included_file_whose_name_has_a_space() 
     assert!(out.status.success(), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_of_a_case_failing_on_its_diagnostics_leaves_its_query_line() {
+    // The query line was rewritten from the run as well, so `SATISFIABLE` quietly became
+    // `SATISFIABLE maxstep 0`, a check the user had left out.
+    let dir = scratch("diag-only", &[]);
+    let file = dir.join("w.cp");
+    let head = ":- sorts loc.\n:- objects a :: loc.\n:- constants f :: inertialFluent(loc).\n:- query label :: 0; maxstep :: 0.\n% expect: query 0: SATISFIABLE\n";
+    std::fs::write(&file, format!("{head}:- nmquery x.\n")).unwrap();
+    let (out, stdout) = test(&["--update"], &file);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), format!("{head}% expect-warning: 7:4 `nmquery` is not supported; skipped\n:- nmquery x.\n"));
+    let (out, stdout) = test(&[], &file);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -112,6 +112,12 @@ pub fn observed(expect: &QueryExpect, a: &Answer) -> Result<QueryExpect, String>
     Ok(QueryExpect { label: expect.label.clone(), satisfiable, maxstep, models })
 }
 
+/// Whether an observed answer is what the expectation asks for (a `maxstep` it leaves out is not
+/// checked).
+pub fn answers(expect: &QueryExpect, got: &QueryExpect) -> bool {
+    got.satisfiable == expect.satisfiable && (expect.maxstep.is_none() || got.maxstep == expect.maxstep) && got.models == expect.models
+}
+
 /// Compare a run with its case's check.
 pub fn compare(check: &Check, actual: &Actual) -> Diff {
     let mut diff = Diff::default();
@@ -120,8 +126,7 @@ pub fn compare(check: &Check, actual: &Actual) -> Diff {
             match &actual.answer {
                 Some(a) => match observed(expect, a) {
                     Ok(got) => {
-                        let wanted_maxstep = expect.maxstep.is_none() || got.maxstep == expect.maxstep;
-                        if got.satisfiable != expect.satisfiable || !wanted_maxstep || got.models != expect.models {
+                        if !answers(expect, &got) {
                             diff.expected.push(expect.to_string());
                             // Show maxstep only where the expectation checks it or the result changed.
                             let shown = if expect.maxstep.is_none() && got.satisfiable == expect.satisfiable {

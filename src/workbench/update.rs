@@ -6,7 +6,7 @@ use super::case::{Case, Check, Origin};
 use crate::diag::lines_with_endings;
 use super::expect::{Directive, comment_line, parse_directives};
 use super::json_edit::set_members;
-use super::outcome::{Diff, Exit, diag_diff, observed};
+use super::outcome::{Diff, Exit, answers, diag_diff, observed};
 use super::runner::CaseResult;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -74,7 +74,10 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Str
         if !d.is_empty() {
             new_diags = Some(r.actual.diags.clone());
         }
-        if let (Some(got), Some(line)) = (got, origin_line(case))
+        // A query line that was right stays as the user wrote it (a case failing on its
+        // diagnostics alone must not gain the `maxstep` its expectation left out).
+        if let (Check::Query { expect, .. }, Some(got), Some(line)) = (&case.check, got, origin_line(case))
+            && !answers(expect, &got)
             && let Some((content, _)) = &mut lines[line - 1]
         {
             *content = comment_line(&Directive::Query(got));
