@@ -376,3 +376,18 @@ fn update_of_a_case_failing_on_its_diagnostics_leaves_its_query_line() {
     assert!(out.status.success(), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_does_not_make_a_diagnostics_file_stop_being_a_case() {
+    // The error a diagnostics file expects went away: the update removed its only directive,
+    // and the next run said there was nothing to test in it (exit 2).
+    let dir = scratch("gone", &[]);
+    let file = dir.join("fixed.cp");
+    let text = ":- sorts loc.\n% expect-error: 2:8 undeclared\n";
+    std::fs::write(&file, text).unwrap();
+    let (out, stdout) = test(&["--update"], &file);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("not updated (no diagnostic left to expect: the file would stop being a case): "), "{stdout}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -82,8 +82,8 @@ pub fn run(args: TestArgs) -> ExitCode {
         match update(&cases, &results) {
             Ok(stuck) => {
                 say!("updated the expectations of {} case(s)", failed - stuck.len());
-                for s in &stuck {
-                    say!("not updated (the run gave no answer): {s}");
+                for (name, why) in &stuck {
+                    say!("not updated ({why}): {name}");
                 }
             }
             Err(e) => {

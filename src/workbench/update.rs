@@ -12,9 +12,14 @@ use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-/// Rewrite the expectations of every failing case. Returns the names of cases whose run gave
-/// nothing to write (e.g. a query that failed with a bad-input error), which stay failing.
-pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<String>, String> {
+/// A failing case left as it was: its name and why.
+pub type Stuck = (String, &'static str);
+
+const NO_ANSWER: &str = "the run gave no answer";
+
+/// Rewrite the expectations of every failing case. Returns the cases it could not update (e.g. a
+/// query that failed with a bad-input error), which stay failing.
+pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<Stuck>, String> {
     let mut stuck = Vec::new();
     let mut cp: BTreeMap<PathBuf, Vec<(&Case, &CaseResult)>> = BTreeMap::new();
     let mut json: BTreeMap<PathBuf, Vec<(usize, &Case, &CaseResult)>> = BTreeMap::new();
@@ -33,7 +38,7 @@ pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<String>, Str
     Ok(stuck)
 }
 
-fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
+fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Stuck>) -> Result<(), String> {
     let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
     // A byte-order mark stays where it is, before the first line, whatever that line becomes.
     let (bom, text) = match text.strip_prefix('\u{feff}') {
@@ -59,12 +64,19 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Str
             Check::Query { expect, .. } => match r.actual.answer.as_ref().map(|a| observed(expect, a)) {
                 Some(Ok(got)) => Some(got),
                 _ => {
-                    stuck.push(case.name.clone());
+                    stuck.push((case.name.clone(), NO_ANSWER));
                     continue;
                 }
             },
             Check::Diagnostics(_) if !matches!(r.actual.exit, Exit::Code(0 | 1)) => {
-                stuck.push(case.name.clone());
+                stuck.push((case.name.clone(), NO_ANSWER));
+                continue;
+            }
+            // The file has no query expectation, so with its diagnostic lines gone it would not
+            // be a case at all: the next run would say there is nothing to test in it, or, in a
+            // folder, pass without it. A diagnostic that went away is for the user to judge.
+            Check::Diagnostics(_) if r.actual.diags.is_empty() => {
+                stuck.push((case.name.clone(), "no diagnostic left to expect: the file would stop being a case"));
                 continue;
             }
             Check::Diagnostics(_) => None,
@@ -126,13 +138,13 @@ fn origin_line(case: &Case) -> Option<usize> {
 
 /// Rewrites the changed values inside the file's own text, so its layout, key order and other
 /// members stay byte for byte (the shared suite's file is edited by hand too).
-fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mut Vec<String>) -> Result<(), String> {
+fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mut Vec<Stuck>) -> Result<(), String> {
     let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
     let mut edits = Vec::new();
     for (index, case, r) in items {
         let Check::Query { expect, .. } = &case.check else { unreachable!("JSON entries are queries") };
         let Some(Ok(got)) = r.actual.answer.as_ref().map(|a| observed(expect, a)) else {
-            stuck.push(case.name.clone());
+            stuck.push((case.name.clone(), NO_ANSWER));
             continue;
         };
         edits.push((*index, "result", Value::from(if got.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" }).to_string()));
