@@ -391,3 +391,20 @@ fn update_does_not_make_a_diagnostics_file_stop_being_a_case() {
     assert_eq!(std::fs::read_to_string(&file).unwrap(), text);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_expected_json_with_a_byte_order_mark_is_read_and_updated() {
+    // Some editors start a JSON file with a byte-order mark: it was bad JSON at 1:1, and the
+    // in-place editor did not find the array after it.
+    let dir = scratch("json-bom", &[("cplus/lamps.cp", "lamps.cp")]);
+    let json = dir.join("expected.json");
+    std::fs::write(&json, "\u{feff}[{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"UNSATISFIABLE\"}]\n").unwrap();
+    let (out, stdout) = test(&["--update"], &json);
+    assert_eq!(out.status.code(), Some(1), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("0 passed, 1 failed\nupdated the expectations of 1 case(s)"), "{stdout}");
+    let text = "\u{feff}[{\"files\": [\"lamps.cp\"], \"query\": \"0\", \"result\": \"SATISFIABLE\", \"maxstep\": 2}]\n";
+    assert_eq!(std::fs::read_to_string(&json).unwrap(), text);
+    let (out, stdout) = test(&[], &json);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

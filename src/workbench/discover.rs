@@ -125,13 +125,15 @@ fn cp_file(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
 
 fn json_suite(p: &Path, cases: &mut Vec<Case>) -> Result<(), String> {
     let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    // A byte-order mark (which some editors write) is not part of the JSON, as in every input file.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     // serde's column is 0 at the start of a line (the end of a file after its last newline).
     let v: Value =
-        serde_json::from_str(&text).map_err(|e| format!("{}:{}:{}: bad JSON: {e}", p.display(), e.line(), e.column().max(1)))?;
+        serde_json::from_str(text).map_err(|e| format!("{}:{}:{}: bad JSON: {e}", p.display(), e.line(), e.column().max(1)))?;
     // A bad entry is located at the value at fault, or at the entry where the value is missing.
-    let positions = element_positions(&text).unwrap_or_default();
+    let positions = element_positions(text).unwrap_or_default();
     let at = |offset: usize| {
-        let (line, col) = line_col(&text, offset);
+        let (line, col) = line_col(text, offset);
         format!("{}:{line}:{col}", p.display())
     };
     let entries = v.as_array().ok_or_else(|| format!("{}: expected a list of entries", at(text.len() - text.trim_start().len())))?;

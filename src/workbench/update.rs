@@ -155,6 +155,8 @@ fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mu
             }
         }
     }
-    let out = set_members(&text, &edits).map_err(|e| format!("{}: {e}", file.display()))?;
+    // A byte-order mark stays, before the edited text.
+    let (bom, json) = text.strip_prefix('\u{feff}').map_or(("", text.as_str()), |rest| ("\u{feff}", rest));
+    let out = bom.to_string() + &set_members(json, &edits).map_err(|e| format!("{}: {e}", file.display()))?;
     std::fs::write(file, out).map_err(|e| format!("{}: {e}", file.display()))
 }
