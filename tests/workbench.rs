@@ -408,3 +408,19 @@ fn an_expected_json_with_a_byte_order_mark_is_read_and_updated() {
     assert!(out.status.success(), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_passes_over_a_file_that_is_not_utf8_and_updates_the_others() {
+    // `--update` stopped at the first such file with "stream did not contain valid UTF-8"
+    // (exit 1), leaving the files after it not updated.
+    let dir = scratch("latin1", &[("cplus/lamps.cp", "z.cp")]);
+    let bytes = b":- sorts loc. % caf\xe9\ncaused g.\n% expect-error: 1:1 x\n";
+    std::fs::write(dir.join("a.cp"), bytes).unwrap();
+    edit(&dir.join("z.cp"), "query 1: UNSATISFIABLE", "query 1: SATISFIABLE");
+    let (out, stdout) = test(&["--update"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("updated the expectations of 1 case(s)\nnot updated (the file is not UTF-8 text): "), "{stdout}");
+    assert_eq!(std::fs::read(dir.join("a.cp")).unwrap(), bytes);
+    assert!(std::fs::read_to_string(dir.join("z.cp")).unwrap().contains("% expect: query 1: UNSATISFIABLE\n"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -39,7 +39,13 @@ pub fn update(cases: &[Case], results: &[CaseResult]) -> Result<Vec<Stuck>, Stri
 }
 
 fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Stuck>) -> Result<(), String> {
-    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let bytes = std::fs::read(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    // Not UTF-8 (the run's own error says where): rewriting its lines would change bytes that
+    // are not expectations, and stopping here would leave the other files not updated.
+    let Ok(text) = String::from_utf8(bytes) else {
+        stuck.extend(items.iter().map(|(case, _)| (case.name.clone(), "the file is not UTF-8 text")));
+        return Ok(());
+    };
     // A byte-order mark stays where it is, before the first line, whatever that line becomes.
     let (bom, text) = match text.strip_prefix('\u{feff}') {
         Some(rest) => ("\u{feff}", rest.to_string()),
