@@ -50,41 +50,55 @@ pub enum Directive {
     Flags(Vec<String>),
 }
 
-/// A directive and the 1-based line it is on.
+/// A directive, the 1-based line it is on and the (byte) column of its name.
 #[derive(Clone, Debug)]
 pub struct Located {
     pub line: usize,
+    pub col: usize,
     pub directive: Directive,
 }
 
 const PREFIX: &str = "expect";
+const NAMES: [&str; 4] = ["expect", "expect-error", "expect-warning", "expect-flags"];
 
 /// All directives in a file's text. A `%` comment line whose first word starts with `expect`
-/// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored.
-pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, String)> {
+/// and ends in `:` is a directive, so a misspelt one is an error rather than silently ignored;
+/// so is a directive's name whose `:` is missing or set apart (`% expect-error 3:1 x`,
+/// `% expect : query …`). A byte-order mark before the first line is not part of it. An error
+/// is located at the directive's name: `(line, column, message)`.
+pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, usize, String)> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut out = Vec::new();
     for (i, (raw, _)) in lines_with_endings(text).enumerate() {
         let line = i + 1;
         let Some(body) = raw.trim_start().strip_prefix('%') else { continue };
         let body = body.trim_start();
-        let Some((keyword, rest)) = body.split_once(':') else { continue };
-        if !keyword.starts_with(PREFIX) || keyword.contains(char::is_whitespace) {
+        let col = raw.len() - body.len() + 1;
+        let Some((keyword, rest)) = body.split_once(':').filter(|(k, _)| !k.contains(char::is_whitespace)) else {
+            let first = body.split(|c: char| c.is_whitespace() || c == ':').next().unwrap_or("");
+            if NAMES.contains(&first) {
+                return Err((line, col, format!("`{first}` must be followed by `:` (`% {first}: …`)")));
+            }
+            continue;
+        };
+        if !keyword.starts_with(PREFIX) {
             continue;
         }
         let rest = rest.trim();
         let directive = match keyword {
-            "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, e))?),
+            "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, col, e))?),
             "expect-error" => Directive::Diag(parse_diag(Level::Error, rest)),
             "expect-warning" => Directive::Diag(parse_diag(Level::Warning, rest)),
             "expect-flags" => Directive::Flags(rest.split_whitespace().map(String::from).collect()),
             other => {
                 return Err((
                     line,
+                    col,
                     format!("unknown directive `{other}:`; expected expect:, expect-error:, expect-warning: or expect-flags:"),
                 ));
             }
         };
-        out.push(Located { line, directive });
+        out.push(Located { line, col, directive });
     }
     Ok(out)
 }
@@ -119,10 +133,12 @@ fn parse_query(s: &str) -> Result<QueryExpect, String> {
     Ok(q)
 }
 
+/// The location is the words up to the first one with a `:` in it, so that a file name with
+/// spaces (`my inc.cp:3:1`), which `--update` writes as it is, reads back.
 fn parse_diag(level: Level, s: &str) -> DiagExpect {
-    let (first, text) = s.split_once(char::is_whitespace).unwrap_or((s, ""));
-    match parse_location(first) {
-        Some(at) => DiagExpect { level, at: Some(at), text: text.trim().to_string() },
+    let end = s.find(':').map_or(0, |colon| s[colon..].find(char::is_whitespace).map_or(s.len(), |w| colon + w));
+    match parse_location(&s[..end]) {
+        Some(at) => DiagExpect { level, at: Some(at), text: s[end..].trim().to_string() },
         None => DiagExpect { level, at: None, text: s.to_string() },
     }
 }
@@ -194,17 +210,19 @@ mod tests {
                     %expect: query late: UNSATISFIABLE\n\
                     % expect-error: 3:5 undeclared `x`\n\
                     % expect-warning: inc.cp:1:2 skipped\n\
+                    % expect-warning: my inc.cp:1:2 skipped\n\
                     % expect-error: no query\n\
                     % expect-flags: --strict\n";
         let ds = parse_directives(text).unwrap();
-        assert_eq!(ds.len(), 6);
+        assert_eq!(ds.len(), 7);
         assert_eq!(ds[0].line, 2);
         let lines: Vec<String> = ds.iter().map(|d| comment_line(&d.directive)).collect();
         assert_eq!(lines[0], "% expect: query 0: SATISFIABLE maxstep 4 models 1");
         assert_eq!(lines[1], "% expect: query late: UNSATISFIABLE");
         assert_eq!(lines[2], "% expect-error: 3:5 undeclared `x`");
         assert_eq!(lines[3], "% expect-warning: inc.cp:1:2 skipped");
-        assert_eq!(lines[4], "% expect-error: no query");
+        assert_eq!(lines[4], "% expect-warning: my inc.cp:1:2 skipped");
+        assert_eq!(lines[5], "% expect-error: no query");
         for (d, l) in ds.iter().zip(&lines) {
             assert_eq!(parse_directives(l).unwrap()[0].directive, d.directive);
         }
@@ -226,9 +244,13 @@ mod tests {
             "% expect: query 0: UNSATISFIABLE maxstep 3",
             "% expect: query 0: SATISFIABLE maxstep",
             "% expect-eror: 1:1 x",
+            "% expect-error 1:1 x",
+            "% expect : query 0: SATISFIABLE",
+            "% expect query 0: SATISFIABLE",
         ] {
             let err = parse_directives(&format!("a.\n{bad}\n")).unwrap_err();
             assert_eq!(err.0, 2, "{bad}");
+            assert_eq!(err.1, bad.find("exp").unwrap() + 1, "{bad}");
         }
     }
 }
