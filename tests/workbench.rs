@@ -255,7 +255,11 @@ fn a_directive_is_not_lost_to_a_byte_order_mark_or_a_missing_colon() {
     let (out, stdout) = test(&[], &file);
     assert!(out.status.success(), "{stdout}");
 
-    for typo in ["% expect-error 2:8 undeclared", "% expect : query 0: SATISFIABLE", "%expect-warning 2:8 x"] {
+    // Prose that begins with the word is prose.
+    std::fs::write(&file, format!("{body}% expect the grounder to object\n% expect-error: 2:8 undeclared identifier `g`\n")).unwrap();
+    let (out, stdout) = test(&[], &file);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    for typo in ["% expect-error 2:8 undeclared", "% expect : query 0: SATISFIABLE", "% expect query 0: SATISFIABLE", "%expect-warning 2:8 x"] {
         std::fs::write(&file, format!("{body}{typo}\n")).unwrap();
         let (out, stdout) = test(&[], &file);
         let stderr = String::from_utf8_lossy(&out.stderr);

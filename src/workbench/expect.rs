@@ -76,7 +76,11 @@ pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, usize, Strin
         let col = raw.len() - body.len() + 1;
         let Some((keyword, rest)) = body.split_once(':').filter(|(k, _)| !k.contains(char::is_whitespace)) else {
             let first = body.split(|c: char| c.is_whitespace() || c == ':').next().unwrap_or("");
-            if NAMES.contains(&first) {
+            // Prose may begin with the word "expect" (`% expect the cart to stop`): a plain
+            // `expect` is a slip only before a colon set apart or the word `query`.
+            let next = body[first.len()..].trim_start();
+            let slip = NAMES.contains(&first) && (first != PREFIX || next.starts_with(':') || next.split_whitespace().next() == Some("query"));
+            if slip {
                 return Err((line, col, format!("`{first}` must be followed by `:` (`% {first}: …`)")));
             }
             continue;
@@ -89,7 +93,8 @@ pub fn parse_directives(text: &str) -> Result<Vec<Located>, (usize, usize, Strin
             "expect" => Directive::Query(parse_query(rest).map_err(|e| (line, col, e))?),
             "expect-error" => Directive::Diag(parse_diag(Level::Error, rest)),
             "expect-warning" => Directive::Diag(parse_diag(Level::Warning, rest)),
-            "expect-flags" => Directive::Flags(rest.split_whitespace().map(String::from).collect()),
+            // Split as a shell splits words: `--solver-args "-t 2"` is two.
+            "expect-flags" => Directive::Flags(shlex::split(rest).ok_or_else(|| (line, col, format!("`{rest}`: a quote is not closed")))?),
             other => {
                 return Err((
                     line,
