@@ -428,3 +428,31 @@ fn update_passes_over_a_file_that_is_not_utf8_and_updates_the_others() {
     assert!(std::fs::read_to_string(dir.join("z.cp")).unwrap().contains("% expect: query 1: UNSATISFIABLE\n"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn update_leaves_an_unchecked_maxstep_unchecked_unless_the_result_changed() {
+    // A wrong model count under an open maxstep gained `maxstep 2` (comment) or `"maxstep": 2`
+    // (JSON), silently tightening what the user had left unchecked.
+    let dir = scratch("update-open-maxstep", &[("cplus/lamps.cp", "lamps.cp")]);
+    edit(&dir.join("lamps.cp"), "query 0: SATISFIABLE maxstep 2 models 2", "query 0: SATISFIABLE models 5");
+    edit(&dir.join("lamps.cp"), "query 1: UNSATISFIABLE", "query 1: SATISFIABLE");
+    std::fs::write(
+        dir.join("expected.json"),
+        r#"[{"files": ["lamps.cp"], "query": "3", "result": "SATISFIABLE", "maxstep": null, "model_count": 7},
+ {"files": ["lamps.cp"], "query": "reach", "result": "UNSATISFIABLE", "maxstep": null}]"#,
+    )
+    .unwrap();
+    let (out, stdout) = test(&["--update"], &dir);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    let lamps = std::fs::read_to_string(dir.join("lamps.cp")).unwrap();
+    // query 1 was UNSATISFIABLE-in-fact, written SATISFIABLE: the result changed, so it is
+    // written whole (an UNSATISFIABLE line has no maxstep anyway).
+    assert!(lamps.contains("% expect: query 0: SATISFIABLE models 2\n% expect: query 1: UNSATISFIABLE\n"), "{lamps}");
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
+    assert_eq!((&json[0]["maxstep"], &json[0]["model_count"]), (&serde_json::Value::Null, &6.into()), "{json}");
+    // A result that changed records the length found.
+    assert_eq!((&json[1]["result"], &json[1]["maxstep"]), (&"SATISFIABLE".into(), &2.into()), "{json}");
+    let (out, stdout) = test(&[], &dir);
+    assert!(out.status.success(), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -148,12 +148,16 @@ fn parse_diag(level: Level, s: &str) -> DiagExpect {
     }
 }
 
-/// `LINE:COL` or `FILE:LINE:COL`.
+/// `LINE:COL` or `FILE:LINE:COL`. The file is written as the run names it, relative to the
+/// case's folder without `.` components, so `./inc.cp` and `inc.cp` are one file.
 pub fn parse_location(s: &str) -> Option<Location> {
     let mut parts = s.rsplitn(3, ':');
     let col = parts.next()?.parse().ok()?;
     let line = parts.next()?.parse().ok()?;
-    let file = parts.next().map(String::from);
+    let file = parts.next().map(|f| {
+        let normal: std::path::PathBuf = std::path::Path::new(f).components().filter(|c| *c != std::path::Component::CurDir).collect();
+        normal.to_string_lossy().into_owned()
+    });
     if file.as_deref() == Some("") {
         return None;
     }
@@ -207,6 +211,17 @@ pub fn comment_line(d: &Directive) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_location_names_a_file_without_dot_components() {
+        // `./inc.cp:3:1` never matched the `inc.cp:3:1` the run prints.
+        for (written, file) in [("./inc.cp:3:1", "inc.cp"), ("lib/./inc.cp:3:1", "lib/inc.cp"), ("inc.cp:3:1", "inc.cp")] {
+            assert_eq!(parse_location(written), Some(Location { file: Some(file.into()), line: 3, col: 1 }), "{written}");
+        }
+        // flags keep a quoted value whole
+        let ds = parse_directives("% expect-flags: --solver-args \"-t 2\"\n").unwrap();
+        assert_eq!(ds[0].directive, Directive::Flags(vec!["--solver-args".into(), "-t 2".into()]));
+    }
 
     #[test]
     fn directives_round_trip() {

@@ -112,6 +112,13 @@ pub fn observed(expect: &QueryExpect, a: &Answer) -> Result<QueryExpect, String>
     Ok(QueryExpect { label: expect.label.clone(), satisfiable, maxstep, models })
 }
 
+/// What `--update` writes for a wrong expectation: the observed answer, except that a `maxstep`
+/// the expectation leaves unchecked stays unchecked unless the result itself changed.
+pub fn corrected(expect: &QueryExpect, got: QueryExpect) -> QueryExpect {
+    let open = expect.maxstep.is_none() && expect.satisfiable == got.satisfiable;
+    QueryExpect { maxstep: if open { None } else { got.maxstep }, ..got }
+}
+
 /// Whether an observed answer is what the expectation asks for (a `maxstep` it leaves out is not
 /// checked).
 pub fn answers(expect: &QueryExpect, got: &QueryExpect) -> bool {

@@ -6,7 +6,7 @@ use super::case::{Case, Check, Origin};
 use crate::diag::lines_with_endings;
 use super::expect::{Directive, comment_line, parse_directives};
 use super::json_edit::set_members;
-use super::outcome::{Diff, Exit, answers, diag_diff, observed};
+use super::outcome::{Diff, Exit, answers, corrected, diag_diff, observed};
 use super::runner::CaseResult;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -98,7 +98,7 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Stu
             && !answers(expect, &got)
             && let Some((content, _)) = &mut lines[line - 1]
         {
-            *content = comment_line(&Directive::Query(got));
+            *content = comment_line(&Directive::Query(corrected(expect, got)));
         }
     }
     if let Some(diags) = new_diags {
@@ -153,9 +153,12 @@ fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mu
             stuck.push((case.name.clone(), NO_ANSWER));
             continue;
         };
+        let got = corrected(expect, got);
         edits.push((*index, "result", Value::from(if got.satisfiable { "SATISFIABLE" } else { "UNSATISFIABLE" }).to_string()));
         if got.satisfiable {
-            edits.push((*index, "maxstep", Value::from(got.maxstep).to_string()));
+            if got.maxstep.is_some() {
+                edits.push((*index, "maxstep", Value::from(got.maxstep).to_string()));
+            }
             if let Some(n) = got.models {
                 edits.push((*index, "model_count", n.to_string()));
             }
