@@ -599,6 +599,28 @@ fn stats_keys_stay_in_a_json_answer_ended_during_grounding() {
     assert!(stats.contains_key("clingo") && stats["horizons"].is_array(), "{out}");
 }
 
+/// A reader that stops early (`solve … --dump-ground g.lp | head -1`) ended the process at its
+/// next write, before the dump was written.
+#[test]
+fn a_dump_is_written_when_the_reader_of_the_output_has_gone() {
+    let dump = std::env::temp_dir().join(format!("causeway-dump-reader-gone-{}.lp", std::process::id()));
+    let _ = std::fs::remove_file(&dump);
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["solve", "tests/cplus/lamps.cp", "-n", "0", "--dump-ground"])
+        .arg(&dump)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader goes before the first line
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(0), "{status:?}");
+    let text = std::fs::read_to_string(&dump).unwrap();
+    assert!(text.contains("h(on("), "{text}");
+    std::fs::remove_file(&dump).unwrap();
+}
+
 /// The dump's file was created (emptied) before the description was read: naming an input
 /// file destroyed it. It is refused, and the file stays as it was.
 #[test]

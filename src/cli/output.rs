@@ -5,6 +5,22 @@
 
 use std::fmt;
 use std::io::{self, Write};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The run has work left after its output (a ground-program dump to write).
+static OUTLIVE_READER: AtomicBool = AtomicBool::new(false);
+/// The reader has gone: the rest of the output is dropped.
+static READER_GONE: AtomicBool = AtomicBool::new(false);
+
+/// For a run with work left after its output: a reader that goes away silences the output
+/// instead of ending the process (`solve --dump-ground g.lp | head -1` wrote no dump).
+pub fn outlive_reader() {
+    OUTLIVE_READER.store(true, Ordering::SeqCst);
+    // SAFETY: setting a signal's disposition; a write to a closed pipe then fails with EPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_IGN);
+    }
+}
 
 /// Write `text` to standard output; a closed pipe ends the output quietly.
 pub fn emit(text: &str) -> Result<(), String> {
@@ -18,9 +34,16 @@ pub fn emit(text: &str) -> Result<(), String> {
 /// `print!` for output that streams as it is produced (models as they are found): a write
 /// that fails ends the process with exit code 1.
 pub fn print(args: fmt::Arguments) {
+    if READER_GONE.load(Ordering::SeqCst) {
+        return;
+    }
     let mut out = io::stdout().lock();
     if let Err(e) = out.write_fmt(args).and_then(|()| out.flush()) {
         if e.kind() == io::ErrorKind::BrokenPipe {
+            if OUTLIVE_READER.load(Ordering::SeqCst) {
+                READER_GONE.store(true, Ordering::SeqCst);
+                return;
+            }
             std::process::exit(0);
         }
         eprintln!("causeway: cannot write the output: {e}");

@@ -195,6 +195,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
             eprintln!("causeway: cannot write the ground program to {}: {e}", path.display());
             return ExitCode::from(EXIT_INPUT);
         }
+        super::output::outlive_reader();
     }
     let p = match prepare(&args.input, &CheckOptions::default(), true) {
         Ok(p) => p,
