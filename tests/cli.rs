@@ -636,3 +636,19 @@ fn a_ground_program_dump_over_an_input_file_is_refused_and_leaves_it_whole() {
     assert!(err.contains("would overwrite the input file"), "{err}");
     assert_eq!(after, text, "the input file was changed");
 }
+
+/// `--quiet` counts the models without listing or storing them: the same count, no listing.
+#[test]
+fn quiet_counts_the_models_without_listing_them() {
+    let run = |extra: &[&str]| causeway(&[&["solve", "tests/cplus/bounded.cp", "--query", "3", "--models", "0"][..], extra].concat());
+    let (code, out, err) = run(&["--format", "json", "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!((&v["model_count"], &v["exhausted"], &v["models"]), (&64.into(), &true.into(), &serde_json::json!([])), "{v}");
+    let (_, listed, _) = run(&["--format", "json"]);
+    let listed: serde_json::Value = serde_json::from_str(&listed).unwrap();
+    assert_eq!(listed["models"].as_array().map(Vec::len), Some(64));
+    let (code, out, err) = run(&["--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("Solution") && out.contains("SATISFIABLE  Models: 64"), "{out}");
+}

@@ -80,6 +80,11 @@ pub struct SolveArgs {
     /// Print solver statistics (text); in JSON, add clingo's whole statistics tree.
     #[arg(long)]
     pub stats: bool,
+    /// Count the models without printing them (as clingo's `--quiet`): the text listing ends
+    /// with the count alone, JSON has `"models": []`, and a count of millions needs no memory
+    /// for them.
+    #[arg(long)]
+    pub quiet: bool,
     /// Write the ground program of the answer's horizon (or the last one tried) to this file.
     #[arg(long, value_name = "FILE")]
     pub dump_ground: Option<PathBuf>,
@@ -219,6 +224,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         progress: Some(progress.clone()),
     };
     let searched = match args.format {
+        Format::Json if args.quiet => search(&p.desc, &p.program, &opts, None, &mut Counting),
         Format::Json => solve(&p.desc, &p.program, &opts, None),
         Format::Text => {
             let label = query.label.clone();
@@ -229,7 +235,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
                     listed.refuted += 1;
                 }
             });
-            search(&p.desc, &p.program, &opts, None, &mut Streaming { label: query.label.clone() })
+            search(&p.desc, &p.program, &opts, None, &mut Streaming { label: query.label.clone(), quiet: args.quiet })
         }
     };
     let mut answer = match searched {
@@ -331,6 +337,7 @@ static LISTED: std::sync::Mutex<Listed> = std::sync::Mutex::new(Listed { header:
 /// it are out already, see `Progress::on_refuted`).
 struct Streaming {
     label: String,
+    quiet: bool,
 }
 
 impl Search for Streaming {
@@ -339,7 +346,18 @@ impl Search for Streaming {
         listed.header(&self.label);
         listed.solutions += 1;
         listed.maxstep = Some(horizon);
-        print_solution(listed.solutions, history);
+        if !self.quiet {
+            print_solution(listed.solutions, history);
+        }
+        Verdict::Shown
+    }
+}
+
+/// `--quiet` in JSON: every model counted, none stored.
+struct Counting;
+
+impl Search for Counting {
+    fn on_model(&mut self, _: &History, _: u32) -> Verdict {
         Verdict::Shown
     }
 }

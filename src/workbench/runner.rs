@@ -43,7 +43,8 @@ pub fn command_args(case: &Case, timeout: f64) -> Vec<String> {
             args.push("solve".to_string());
             args.extend(case.files.iter().cloned());
             let models = if expect.models.is_some() { "0" } else { "1" };
-            args.extend(["--query", &expect.label, "--models", models, "--format", "json"].map(String::from));
+            // Counted, not listed: a case of millions of models needs no memory for them.
+            args.extend(["--query", &expect.label, "--models", models, "--format", "json", "--quiet"].map(String::from));
             args.extend(["--timeout".to_string(), timeout.to_string()]);
         }
         Check::Diagnostics(_) => {
