@@ -214,6 +214,9 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
             let base = format!("{text}\n#program base.\n{facts}{project}\n#program step(t).\n{project}\n#program check(t).\n{project}\n");
             let whole = Origin { line: 1, lines: crate::diag::lines_with_endings(&text).count(), file: file.display().to_string(), file_line: 1, file_col: 1 };
             let program = Program { base, step: String::new(), check: String::new(), param: "t".into(), origins: vec![whole], lua: Vec::new() };
+            // Read now, not when the side is solved: its syntax errors are input errors, listed
+            // with the other side's in one run.
+            crate::solve::check_syntax(&program).map_err(|e| CompareError::Input(format!("{}: {e}", side.describe())))?;
             Ok(Prepared { program, desc: None, maxstep: None, translate_s: 0.0 })
         }
         Side::Cplus { file, encoding } => {

@@ -331,16 +331,26 @@ fn checked_solver_args(user: &[String], projects: bool) -> Result<Vec<String>, S
 
 /// The program's three parts, a parse error being the program's fault, not causeway's.
 fn add_parts<C: ControlCtx>(ctl: &mut GenericControl<C>, program: &Program) -> Result<(), SolveError> {
+    check_syntax(program)?;
     let param = [program.param.as_str()];
     for (name, params, text) in [("base", &[][..], &program.base), ("step", &param[..], &program.step), ("check", &param[..], &program.check)] {
-        // Read first with a logger of our own: clingo's would print `<block>:L:C`, a place in
-        // the text we hand it, not in the user's file.
+        ctl.add(name, params, text).map_err(|e| SolveError::Program(e.to_string()))?;
+    }
+    Ok(())
+}
+
+/// The program's syntax errors, placed in the user's file (`SolveError::Program`), before any
+/// control exists: `compare` reads a hand-written side with it, so that its errors are listed
+/// beside the other side's in one run.
+pub fn check_syntax(program: &Program) -> Result<(), SolveError> {
+    for (name, text) in [("base", &program.base), ("step", &program.step), ("check", &program.check)] {
+        // Read with a logger of our own: clingo's would print `<block>:L:C`, a place in the
+        // text we hand it, not in the user's file.
         let errors = syntax_errors(text);
         if !errors.is_empty() {
             let origins = if name == "base" { &program.origins[..] } else { &[] };
             return Err(SolveError::Program(errors.iter().map(|e| relocate(e, origins)).collect::<Vec<_>>().join("\n")));
         }
-        ctl.add(name, params, text).map_err(|e| SolveError::Program(e.to_string()))?;
     }
     Ok(())
 }

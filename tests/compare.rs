@@ -199,3 +199,17 @@ fn solver_options_apply_to_both_sides_or_to_one() {
         assert!(stderr.contains(says), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn a_hand_written_sides_syntax_errors_are_listed_with_the_other_sides_errors() {
+    // The .lp side was parsed only when it was solved, after the other side's errors had ended
+    // the run: its own errors came one run later.
+    let out = run_compare(&["tests/data/syntax_error.lp", "tests/diagnostics/arity.cp"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("syntax_error.lp:3:9: error") && stderr.contains("arity.cp:7:8: error"), "{stderr}");
+    let out = run_compare(&["tests/data/no_step.lp", "tests/data/syntax_error.lp", "--maxstep", "2"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("no `#program step(t).` part") && stderr.contains("syntax_error.lp:3:9: error"), "{stderr}");
+}
