@@ -253,8 +253,19 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args, progress: None };
     let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
     (req.progress)(Progress::Solving);
-    let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
-        .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
+    let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref()).map_err(|e| match e {
+        // A hand-written step(t) part that defines atoms of another step (`h(c,v,t+1)`): the
+        // next step defines them again. The encoding breaks the interface; clingo is fine.
+        crate::solve::SolveError::Clingo(m) if hand_written && m.contains("redefinition of atom") => {
+            let atom = m.split("redefinition of atom").nth(1).unwrap_or("").trim();
+            let atom = atom.trim_start_matches("<'").split("',").next().unwrap_or(atom);
+            CompareError::Input(format!(
+                "{}: the atom {atom} is defined by two steps' parts: a step(t) part defines the atoms of state t and of the actions from t-1 to t, never those of another step (t+1)",
+                side.describe()
+            ))
+        }
+        e => CompareError::Solver(format!("{}: {e}", side.describe()), e),
+    })?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.
     if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().chain(&m.actions).all(Vec::is_empty)) {
         return Err(CompareError::Input(format!(

@@ -213,3 +213,14 @@ fn a_hand_written_sides_syntax_errors_are_listed_with_the_other_sides_errors() {
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("no `#program step(t).` part") && stderr.contains("syntax_error.lp:3:9: error"), "{stderr}");
 }
+
+#[test]
+fn a_step_part_defining_the_next_state_is_an_input_error() {
+    // clingo's "redefinition of atom" came out as an internal failure (exit 4, "InternalError:
+    // Call to clingo_control_ground() failed").
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-defines-next-state.lp", "--maxstep", "4"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-defines-next-state.lp (ASP): the atom h(loc(a),table,2) is defined by two steps' parts"), "{stderr}");
+    assert!(!stderr.contains("InternalError"), "{stderr}");
+}
