@@ -273,6 +273,20 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &
             side.describe()
         )));
     }
+    // The decoder keeps the atoms of the history's states 0..n and steps 0..n-1; an interface
+    // atom at another time (`h(flag,true,99)`) is dropped from the history but still tells two
+    // models apart, so one history was counted twice. (A side that shows actions only may hide
+    // states that differ: it is compared as plans.)
+    if hand_written && answer.models.iter().any(|m| m.states.iter().any(|s| !s.is_empty())) {
+        let mut seen = BTreeSet::new();
+        if let Some(m) = answer.models.iter().find(|m| !seen.insert((&m.states, &m.actions))) {
+            let n = m.actions.len();
+            return Err(CompareError::Input(format!(
+                "{}: two of its models are one history of length {n}: a shown atom h(c,v,t) with t outside 0..{n} or o(a,v,t) with t outside 0..{n}-1 tells them apart; the interface's atoms belong to the history's states and steps",
+                side.describe()
+            )));
+        }
+    }
     answer.stats.translate_s = p.translate_s;
     // Two sides may be one encoding under two solver configurations.
     let name = if args.is_empty() { side.describe() } else { format!("{}, clingo options `{}`", side.describe(), args.join(" ")) };

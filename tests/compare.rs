@@ -224,3 +224,16 @@ fn a_step_part_defining_the_next_state_is_an_input_error() {
     assert!(stderr.contains("blocks-defines-next-state.lp (ASP): the atom h(loc(a),table,2) is defined by two steps' parts"), "{stderr}");
     assert!(!stderr.contains("InternalError"), "{stderr}");
 }
+
+#[test]
+fn an_interface_atom_outside_the_history_is_an_input_error() {
+    // h(flag,true,99) is dropped from the history of length 4 but doubled B's models: "model_count"
+    // 1 against 2, reported equivalent.
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-shown-outside-history.lp"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-shown-outside-history.lp (ASP): two of its models are one history of length 4"), "{stderr}");
+    // Shown actions only (plans compare) stay allowed.
+    let v = compare("encodings/manipulation.cp", "encodings/manipulation.lp", &["--scene", "scenes/instance1.toml", "--externals"]);
+    assert_eq!(v["equivalent"], true, "{v}");
+}

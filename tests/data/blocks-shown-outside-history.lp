@@ -1,0 +1,28 @@
+% blocks.lp with a shown state atom at a time outside every history (h(flag,true,99)), free
+% to be true or false: it is no atom of the history, yet it told two models of one history
+% apart, and compare counted 2 models of B against A's 1 and called them equivalent.
+
+#program base.
+block(a;b;c;d).
+location(table). location(B) :- block(B).
+h(loc(a),table,0). h(loc(b),a,0). h(loc(c),b,0). h(loc(d),c,0).
+#show h/3. #show o/3.
+{ h(flag,true,99) }.
+
+#program step(t).
+% at most one move per step (noconcurrency), never onto itself
+{ o(move(B,L),true,t-1) : block(B), location(L), B != L } 1.
+moved(B,t) :- o(move(B,_),true,t-1).
+h(loc(B),L,t) :- o(move(B,L),true,t-1).
+h(loc(B),L,t) :- h(loc(B),L,t-1), not moved(B,t).
+% the moved block is clear, the target block is clear, and the block really moves
+:- o(move(B,_),true,t-1), h(loc(_),B,t-1).
+:- o(move(_,B1),true,t-1), block(B1), h(loc(_),B1,t-1).
+:- o(move(B,L),true,t-1), h(loc(B),L,t-1).
+
+#program check(t).
+#external query(t).
+:- query(t), not h(loc(d),table,t).
+:- query(t), not h(loc(c),d,t).
+:- query(t), not h(loc(b),c,t).
+:- query(t), not h(loc(a),b,t).
