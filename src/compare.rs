@@ -199,6 +199,7 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
     match side {
         Side::Asp { file } => {
             let text = crate::diag::read_text(file).map_err(|e| CompareError::Input(e.located(&file.display().to_string())))?;
+            let text = includes_beside(&text, file.parent().unwrap_or(Path::new("")));
             if !text.contains("#program step(") {
                 return Err(CompareError::Input(format!(
                     "{}: no `#program step(t).` part: a hand-written encoding has the parts base, step(t) and check(t) (see encodings/blocks.lp)",
@@ -291,4 +292,63 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &
     // Two sides may be one encoding under two solver configurations.
     let name = if args.is_empty() { side.describe() } else { format!("{}, clingo options `{}`", side.describe(), args.join(" ")) };
     Ok(SideReport { name, answer })
+}
+
+/// `text` with each relative `#include "F".` naming F beside the including file, as clingo reads
+/// a file it loads itself: the text is handed to clingo as a string, whose includes clingo
+/// resolves from the working directory. Comments and strings elsewhere are left alone; the
+/// lines stay where they are (a syntax error keeps its line).
+fn includes_beside(text: &str, dir: &Path) -> String {
+    if dir.as_os_str().is_empty() || !text.contains("#include") {
+        return text.to_string();
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(c) = rest.chars().next() {
+        if rest.starts_with("%*") {
+            let end = rest[2..].find("*%").map_or(rest.len(), |i| i + 4);
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if c == '%' {
+            let end = rest.find('\n').unwrap_or(rest.len());
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if c == '"' {
+            let end = string_end(rest);
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if let Some(after) = rest.strip_prefix("#include") {
+            let spaces = after.len() - after.trim_start().len();
+            let quoted = &after[spaces..];
+            out.push_str(&rest[..8 + spaces]);
+            rest = quoted;
+            if quoted.starts_with('"') {
+                let end = string_end(quoted);
+                let name = &quoted[1..end.saturating_sub(1).max(1)];
+                if end >= 2 && quoted[..end].ends_with('"') && !name.contains('\\') && Path::new(name).is_relative() {
+                    let beside = dir.join(name).display().to_string();
+                    out.push_str(&format!("{beside:?}"));
+                    rest = &quoted[end..];
+                }
+            }
+        } else {
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
+}
+
+/// The length of the string literal `s` begins with, its quotes included (to the end of the
+/// text if it is not closed).
+fn string_end(s: &str) -> usize {
+    let mut escaped = false;
+    for (i, c) in s.char_indices().skip(1) {
+        match c {
+            '\\' if !escaped => escaped = true,
+            '"' if !escaped => return i + 1,
+            _ => escaped = false,
+        }
+    }
+    s.len()
 }

@@ -237,3 +237,11 @@ fn an_interface_atom_outside_the_history_is_an_input_error() {
     let v = compare("encodings/manipulation.cp", "encodings/manipulation.lp", &["--scene", "scenes/instance1.toml", "--externals"]);
     assert_eq!(v["equivalent"], true, "{v}");
 }
+
+#[test]
+fn a_hand_written_sides_includes_are_read_beside_it() {
+    // The text went to clingo as a string, whose relative includes clingo looks up from the
+    // working directory: "file could not be opened: blocks-goal.lp".
+    let v = compare("encodings/blocks.cp", "tests/data/include/blocks-main.lp", &[]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
+}
