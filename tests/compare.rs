@@ -164,6 +164,11 @@ fn a_side_still_grounding_at_its_limit_keeps_the_answered_side_in_the_report() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     assert_eq!((v["a"]["result"].as_str(), v["a"]["model_count"].as_u64(), v["a"]["exhausted"].as_bool()), (Some("SATISFIABLE"), Some(8), Some(true)), "{v}");
     assert!(v["b"].is_null(), "{v}");
+    // The keys of every other report are there (null where both sides are needed).
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    for key in ["equivalent", "decided", "timed_out", "plans_equal", "histories_equal", "plans_only", "a", "b", "only_in_a", "only_in_b"] {
+        assert!(keys.contains(&key), "{key}: {v}");
+    }
     let out = run_compare(&["tests/data/toggle-in-2.cp", "tests/data/long_grounding.cp", "--timeout", "1"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("SATISFIABLE, shortest length 2, 8 models") && text.contains("UNDECIDED: the time limit stopped side B"), "{text}");

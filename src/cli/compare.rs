@@ -197,7 +197,8 @@ fn watchdog(limit: Duration, format: Format, stats: bool) -> impl Fn(Progress) {
         match format {
             Format::Json => {
                 let side = |i: usize| answered.get(i).map_or(serde_json::Value::Null, |(_, v)| v.clone());
-                say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "a": side(0), "b": side(1)}));
+                // The keys of every report, those that need both sides null.
+                say!("{}", json!({"equivalent": false, "decided": false, "timed_out": true, "plans_equal": null, "histories_equal": null, "plans_only": null, "a": side(0), "b": side(1), "only_in_a": null, "only_in_b": null}));
             }
             Format::Text => {
                 for ((summary, _), name) in answered.iter().zip(["A", "B"]) {
