@@ -61,8 +61,8 @@ pub struct Comparison {
     /// sides with the same sets of histories.
     pub equivalent: bool,
     /// Both sides answered and either differ in result or shortest length, or enumerated every
-    /// model at it: only then does `equivalent: false` mean a difference rather than an
-    /// incomplete enumeration.
+    /// model at it, or one side has a model the other, enumerated to the end, lacks: only then
+    /// does `equivalent: false` mean a difference rather than an incomplete enumeration.
     pub decided: bool,
     pub plans_equal: bool,
     pub histories_equal: bool,
@@ -146,14 +146,21 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let same_answer = a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep;
     // Shortest lengths are exact (the shorter ones are proven empty), so a different result or
     // length decides on its own; the same one needs every model on both sides.
-    let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted));
     // A hand-written side may show actions only (manipulation.lp): then plans are what compares.
     let plans_only = [&a, &b].iter().any(|s| !s.answer.models.is_empty() && s.answer.models.iter().all(|m| m.states.iter().all(Vec::is_empty)));
+    // A model of one side that the other, enumerated to the end at the same length, lacks is a
+    // difference however few models the first side was asked for.
+    let lacks = |x: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
+        x.answer.models.iter().any(|m| if plans_only { !ys.contains(&m.actions) } else { !yh.contains(&(m.states.clone(), m.actions.clone())) })
+    };
+    let shown_missing = (b.answer.exhausted && lacks(&a, &plans_b, &histories_b)) || (a.answer.exhausted && lacks(&b, &plans_a, &histories_a));
+    let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted) || shown_missing);
     let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
-    let first_missing = |x: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
-        if !decided || equivalent {
+    let first_missing = |x: &SideReport, y: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
+        // Missing from the models found of a side that was not enumerated is no witness.
+        if !decided || equivalent || (same_answer && !y.answer.exhausted) {
             return None;
         }
         let models = &x.answer.models;
@@ -161,8 +168,8 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(history_missing)).cloned()
     };
     Ok(Comparison {
-        only_in_a: first_missing(&a, &plans_b, &histories_b),
-        only_in_b: first_missing(&b, &plans_a, &histories_a),
+        only_in_a: first_missing(&a, &b, &plans_b, &histories_b),
+        only_in_b: first_missing(&b, &a, &plans_a, &histories_a),
         a,
         b,
         equivalent,

@@ -250,3 +250,13 @@ fn a_hand_written_sides_includes_are_read_beside_it() {
     let v = compare("encodings/blocks.cp", "tests/data/include/blocks-main.lp", &[]);
     assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
 }
+
+#[test]
+fn a_model_the_fully_enumerated_side_lacks_decides_a_partial_enumeration() {
+    // B has its one plan, enumerated to the end; A's two models include a plan B lacks. That
+    // was "decided": false with no witness, as if A's other models could make up for it.
+    let v = compare("tests/data/blocks-covered-moves.lp", "encodings/blocks.cp", &["--models", "2"]);
+    assert_eq!((&v["b"]["exhausted"], &v["a"]["exhausted"]), (&true.into(), &false.into()), "{v}");
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    assert!(v["only_in_a"].is_object() && v["only_in_b"].is_null(), "only A's model is a witness: {v}");
+}
