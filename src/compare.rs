@@ -213,6 +213,14 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
                     file.display()
                 )));
             }
+            if let Some((line, term)) = shown_interface_term(&text) {
+                return Err(CompareError::Input(format!(
+                    "{}:{line}: `#show {term}(…) : …` shows {term}/{} as a term, and compare counts histories on the atoms h/3, o/3 and r/2 (`#project`), which a shown term is not (the side would count one model): derive the atoms and `#show {term}/{}.`",
+                    file.display(),
+                    if term == "r" { 2 } else { 3 },
+                    if term == "r" { 2 } else { 3 },
+                )));
+            }
             // `#program` directives inside the text declare the parts. Models are counted on the
             // interface atoms only, so other shown atoms cannot multiply histories.
             // (Each part projects its own atoms: a signature's #project covers the atoms known
@@ -358,4 +366,33 @@ fn string_end(s: &str) -> usize {
         }
     }
     s.len()
+}
+
+/// The line and name of the first `#show h(…) : …`, `#show o(…) : …` or `#show r(…) : …` of
+/// `text` (a shown term of an interface name), outside comments.
+fn shown_interface_term(text: &str) -> Option<(usize, &'static str)> {
+    let mut line = 1;
+    let mut rest = text;
+    while let Some(c) = rest.chars().next() {
+        let skip = if rest.starts_with("%*") {
+            rest[2..].find("*%").map_or(rest.len(), |i| i + 4)
+        } else if c == '%' {
+            rest.find('\n').unwrap_or(rest.len())
+        } else if c == '"' {
+            string_end(rest)
+        } else if let Some(after) = rest.strip_prefix("#show") {
+            let shown = after.trim_start();
+            for term in ["h", "o", "r"] {
+                if shown.strip_prefix(term).is_some_and(|x| x.starts_with('(')) {
+                    return Some((line, term));
+                }
+            }
+            5
+        } else {
+            c.len_utf8()
+        };
+        line += rest[..skip].matches('\n').count();
+        rest = &rest[skip..];
+    }
+    None
 }

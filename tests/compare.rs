@@ -260,3 +260,12 @@ fn a_model_the_fully_enumerated_side_lacks_decides_a_partial_enumeration() {
     assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
     assert!(v["only_in_a"].is_object() && v["only_in_b"].is_null(), "only A's model is a witness: {v}");
 }
+
+#[test]
+fn interface_names_shown_as_terms_are_an_input_error() {
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-shown-terms.lp", "--maxstep", "6", "--format", "json"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-shown-terms.lp:9: `#show h(…) : …` shows h/3 as a term"), "{stderr}");
+    assert!(out.stdout.is_empty(), "{}", String::from_utf8_lossy(&out.stdout));
+}
