@@ -269,3 +269,20 @@ fn interface_names_shown_as_terms_are_an_input_error() {
     assert!(stderr.contains("blocks-shown-terms.lp:9: `#show h(…) : …` shows h/3 as a term"), "{stderr}");
     assert!(out.stdout.is_empty(), "{}", String::from_utf8_lossy(&out.stdout));
 }
+
+#[test]
+fn a_scenes_problem_file_is_removed_when_compare_ends() {
+    // Every run with --scene left a directory causeway-compare-PID in the temporary directory.
+    let tmp = std::env::temp_dir().join(format!("causeway-compare-test-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TMPDIR", &tmp)
+        .args(["compare", "encodings/manipulation.cp", "encodings/manipulation.lp", "--scene", "scenes/instance1.toml", "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let left: Vec<_> = std::fs::read_dir(&tmp).unwrap().map(|e| e.unwrap().path()).collect();
+    std::fs::remove_dir_all(&tmp).unwrap();
+    assert!(left.is_empty(), "{left:?}");
+}

@@ -98,6 +98,8 @@ pub fn run(args: CompareArgs) -> ExitCode {
             return ExitCode::from(EXIT_INPUT);
         }
     };
+    // The scene's problem was written to a directory of this process's own: gone when it ends.
+    let _written = instance.as_ref().and_then(|i| i.cplus.first()).and_then(|f| f.parent()).map(|d| RemoveOnDrop(d.to_path_buf()));
     let progress: Box<dyn Fn(Progress)> = match args.timeout {
         Some(limit) => Box::new(watchdog(Duration::from_secs_f64(limit), args.format, args.stats)),
         None => Box::new(|_| {}),
@@ -134,6 +136,15 @@ pub fn run(args: CompareArgs) -> ExitCode {
         let sides = if timed_out.len() == 2 { "sides A and B".to_string() } else { format!("side {}", timed_out[0]) };
         eprintln!("causeway: the time limit stopped {sides}: the comparison is undecided");
         ExitCode::from(super::EXIT_TIMEOUT)
+    }
+}
+
+/// A directory removed, with what is in it, when the value is dropped.
+struct RemoveOnDrop(PathBuf);
+
+impl Drop for RemoveOnDrop {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
     }
 }
 
