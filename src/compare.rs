@@ -320,8 +320,8 @@ fn includes_beside(text: &str, dir: &Path) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
-        if rest.starts_with("%*") {
-            let end = rest[2..].find("*%").map_or(rest.len(), |i| i + 4);
+        if let Some(comment) = rest.strip_prefix("%*") {
+            let end = comment.find("*%").map_or(rest.len(), |i| i + 4);
             out.push_str(&rest[..end]);
             rest = &rest[end..];
         } else if c == '%' {
@@ -374,8 +374,8 @@ fn shown_interface_term(text: &str) -> Option<(usize, &'static str)> {
     let mut line = 1;
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
-        let skip = if rest.starts_with("%*") {
-            rest[2..].find("*%").map_or(rest.len(), |i| i + 4)
+        let skip = if let Some(comment) = rest.strip_prefix("%*") {
+            comment.find("*%").map_or(rest.len(), |i| i + 4)
         } else if c == '%' {
             rest.find('\n').unwrap_or(rest.len())
         } else if c == '"' {
