@@ -61,8 +61,8 @@ pub struct Comparison {
     /// sides with the same sets of histories.
     pub equivalent: bool,
     /// Both sides answered and either differ in result or shortest length, or enumerated every
-    /// model at it: only then does `equivalent: false` mean a difference rather than an
-    /// incomplete enumeration.
+    /// model at it, or one side has a model the other, enumerated to the end, lacks: only then
+    /// does `equivalent: false` mean a difference rather than an incomplete enumeration.
     pub decided: bool,
     pub plans_equal: bool,
     pub histories_equal: bool,
@@ -146,14 +146,21 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
     let same_answer = a.answer.outcome == b.answer.outcome && a.answer.maxstep == b.answer.maxstep;
     // Shortest lengths are exact (the shorter ones are proven empty), so a different result or
     // length decides on its own; the same one needs every model on both sides.
-    let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted));
     // A hand-written side may show actions only (manipulation.lp): then plans are what compares.
     let plans_only = [&a, &b].iter().any(|s| !s.answer.models.is_empty() && s.answer.models.iter().all(|m| m.states.iter().all(Vec::is_empty)));
+    // A model of one side that the other, enumerated to the end at the same length, lacks is a
+    // difference however few models the first side was asked for.
+    let lacks = |x: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
+        x.answer.models.iter().any(|m| if plans_only { !ys.contains(&m.actions) } else { !yh.contains(&(m.states.clone(), m.actions.clone())) })
+    };
+    let shown_missing = (b.answer.exhausted && lacks(&a, &plans_b, &histories_b)) || (a.answer.exhausted && lacks(&b, &plans_a, &histories_a));
+    let decided = answered && (!same_answer || [&a, &b].iter().all(|s| s.answer.exhausted) || shown_missing);
     let equivalent = decided && same_answer && if plans_only { plans_equal } else { histories_equal };
     // A witness only where it is one: a plan (or, with equal plans, a history) the other side
     // was shown not to have.
-    let first_missing = |x: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
-        if !decided || equivalent {
+    let first_missing = |x: &SideReport, y: &SideReport, ys: &BTreeSet<Steps>, yh: &BTreeSet<(Steps, Steps)>| {
+        // Missing from the models found of a side that was not enumerated is no witness.
+        if !decided || equivalent || (same_answer && !y.answer.exhausted) {
             return None;
         }
         let models = &x.answer.models;
@@ -161,8 +168,8 @@ pub fn compare(a: &Side, b: &Side, req: &Request) -> Result<Comparison, CompareE
         models.iter().find(|m| !ys.contains(&m.actions)).or_else(|| models.iter().find(history_missing)).cloned()
     };
     Ok(Comparison {
-        only_in_a: first_missing(&a, &plans_b, &histories_b),
-        only_in_b: first_missing(&b, &plans_a, &histories_a),
+        only_in_a: first_missing(&a, &b, &plans_b, &histories_b),
+        only_in_b: first_missing(&b, &a, &plans_a, &histories_a),
         a,
         b,
         equivalent,
@@ -199,10 +206,19 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
     match side {
         Side::Asp { file } => {
             let text = crate::diag::read_text(file).map_err(|e| CompareError::Input(e.located(&file.display().to_string())))?;
+            let text = includes_beside(&text, file.parent().unwrap_or(Path::new("")));
             if !text.contains("#program step(") {
                 return Err(CompareError::Input(format!(
                     "{}: no `#program step(t).` part: a hand-written encoding has the parts base, step(t) and check(t) (see encodings/blocks.lp)",
                     file.display()
+                )));
+            }
+            if let Some((line, term)) = shown_interface_term(&text) {
+                return Err(CompareError::Input(format!(
+                    "{}:{line}: `#show {term}(…) : …` shows {term}/{} as a term, and compare counts histories on the atoms h/3, o/3 and r/2 (`#project`), which a shown term is not (the side would count one model): derive the atoms and `#show {term}/{}.`",
+                    file.display(),
+                    if term == "r" { 2 } else { 3 },
+                    if term == "r" { 2 } else { 3 },
                 )));
             }
             // `#program` directives inside the text declare the parts. Models are counted on the
@@ -214,6 +230,9 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
             let base = format!("{text}\n#program base.\n{facts}{project}\n#program step(t).\n{project}\n#program check(t).\n{project}\n");
             let whole = Origin { line: 1, lines: crate::diag::lines_with_endings(&text).count(), file: file.display().to_string(), file_line: 1, file_col: 1 };
             let program = Program { base, step: String::new(), check: String::new(), param: "t".into(), origins: vec![whole], lua: Vec::new() };
+            // Read now, not when the side is solved: its syntax errors are input errors, listed
+            // with the other side's in one run.
+            crate::solve::check_syntax(&program).map_err(|e| CompareError::Input(format!("{}: {e}", side.describe())))?;
             Ok(Prepared { program, desc: None, maxstep: None, translate_s: 0.0 })
         }
         Side::Cplus { file, encoding } => {
@@ -250,8 +269,19 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &
     let opts = SolveOptions { models: req.models, maxstep: maxstep.clone(), timeout: req.timeout, solver_args, progress: None };
     let oracle = req.instance.and_then(|i| i.oracle.as_ref()).map(|make| make());
     (req.progress)(Progress::Solving);
-    let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref())
-        .map_err(|e| CompareError::Solver(format!("{}: {e}", side.describe()), e))?;
+    let mut answer = solve_program(&p.program, &opts, oracle, p.desc.as_ref()).map_err(|e| match e {
+        // A hand-written step(t) part that defines atoms of another step (`h(c,v,t+1)`): the
+        // next step defines them again. The encoding breaks the interface; clingo is fine.
+        crate::solve::SolveError::Clingo(m) if hand_written && m.contains("redefinition of atom") => {
+            let atom = m.split("redefinition of atom").nth(1).unwrap_or("").trim();
+            let atom = atom.trim_start_matches("<'").split("',").next().unwrap_or(atom);
+            CompareError::Input(format!(
+                "{}: the atom {atom} is defined by two steps' parts: a step(t) part defines the atoms of state t and of the actions from t-1 to t, never those of another step (t+1)",
+                side.describe()
+            ))
+        }
+        e => CompareError::Solver(format!("{}: {e}", side.describe()), e),
+    })?;
     // Showing actions only is allowed (plans compare; manipulation.lp does it), nothing at all is not.
     if hand_written && !answer.models.is_empty() && answer.models.iter().all(|m| m.states.iter().chain(&m.actions).all(Vec::is_empty)) {
         return Err(CompareError::Input(format!(
@@ -259,8 +289,110 @@ fn run_side(side: &Side, p: Prepared, maxstep: &MaxStep, args: &[String], req: &
             side.describe()
         )));
     }
+    // The decoder keeps the atoms of the history's states 0..n and steps 0..n-1; an interface
+    // atom at another time (`h(flag,true,99)`) is dropped from the history but still tells two
+    // models apart, so one history was counted twice. (A side that shows actions only may hide
+    // states that differ: it is compared as plans.)
+    if hand_written && answer.models.iter().any(|m| m.states.iter().any(|s| !s.is_empty())) {
+        let mut seen = BTreeSet::new();
+        if let Some(m) = answer.models.iter().find(|m| !seen.insert((&m.states, &m.actions))) {
+            let n = m.actions.len();
+            return Err(CompareError::Input(format!(
+                "{}: two of its models are one history of length {n}: a shown atom h(c,v,t) with t outside 0..{n} or o(a,v,t) with t outside 0..{n}-1 tells them apart; the interface's atoms belong to the history's states and steps",
+                side.describe()
+            )));
+        }
+    }
     answer.stats.translate_s = p.translate_s;
     // Two sides may be one encoding under two solver configurations.
     let name = if args.is_empty() { side.describe() } else { format!("{}, clingo options `{}`", side.describe(), args.join(" ")) };
     Ok(SideReport { name, answer })
+}
+
+/// `text` with each relative `#include "F".` naming F beside the including file, as clingo reads
+/// a file it loads itself: the text is handed to clingo as a string, whose includes clingo
+/// resolves from the working directory. Comments and strings elsewhere are left alone; the
+/// lines stay where they are (a syntax error keeps its line).
+fn includes_beside(text: &str, dir: &Path) -> String {
+    if dir.as_os_str().is_empty() || !text.contains("#include") {
+        return text.to_string();
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(c) = rest.chars().next() {
+        if let Some(comment) = rest.strip_prefix("%*") {
+            let end = comment.find("*%").map_or(rest.len(), |i| i + 4);
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if c == '%' {
+            let end = rest.find('\n').unwrap_or(rest.len());
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if c == '"' {
+            let end = string_end(rest);
+            out.push_str(&rest[..end]);
+            rest = &rest[end..];
+        } else if let Some(after) = rest.strip_prefix("#include") {
+            let spaces = after.len() - after.trim_start().len();
+            let quoted = &after[spaces..];
+            out.push_str(&rest[..8 + spaces]);
+            rest = quoted;
+            if quoted.starts_with('"') {
+                let end = string_end(quoted);
+                let name = &quoted[1..end.saturating_sub(1).max(1)];
+                if end >= 2 && quoted[..end].ends_with('"') && !name.contains('\\') && Path::new(name).is_relative() {
+                    let beside = dir.join(name).display().to_string();
+                    out.push_str(&format!("{beside:?}"));
+                    rest = &quoted[end..];
+                }
+            }
+        } else {
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
+}
+
+/// The length of the string literal `s` begins with, its quotes included (to the end of the
+/// text if it is not closed).
+fn string_end(s: &str) -> usize {
+    let mut escaped = false;
+    for (i, c) in s.char_indices().skip(1) {
+        match c {
+            '\\' if !escaped => escaped = true,
+            '"' if !escaped => return i + 1,
+            _ => escaped = false,
+        }
+    }
+    s.len()
+}
+
+/// The line and name of the first `#show h(…) : …`, `#show o(…) : …` or `#show r(…) : …` of
+/// `text` (a shown term of an interface name), outside comments.
+fn shown_interface_term(text: &str) -> Option<(usize, &'static str)> {
+    let mut line = 1;
+    let mut rest = text;
+    while let Some(c) = rest.chars().next() {
+        let skip = if let Some(comment) = rest.strip_prefix("%*") {
+            comment.find("*%").map_or(rest.len(), |i| i + 4)
+        } else if c == '%' {
+            rest.find('\n').unwrap_or(rest.len())
+        } else if c == '"' {
+            string_end(rest)
+        } else if let Some(after) = rest.strip_prefix("#show") {
+            let shown = after.trim_start();
+            for term in ["h", "o", "r"] {
+                if shown.strip_prefix(term).is_some_and(|x| x.starts_with('(')) {
+                    return Some((line, term));
+                }
+            }
+            5
+        } else {
+            c.len_utf8()
+        };
+        line += rest[..skip].matches('\n').count();
+        rest = &rest[skip..];
+    }
+    None
 }

@@ -164,6 +164,11 @@ fn a_side_still_grounding_at_its_limit_keeps_the_answered_side_in_the_report() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     assert_eq!((v["a"]["result"].as_str(), v["a"]["model_count"].as_u64(), v["a"]["exhausted"].as_bool()), (Some("SATISFIABLE"), Some(8), Some(true)), "{v}");
     assert!(v["b"].is_null(), "{v}");
+    // The keys of every other report are there (null where both sides are needed).
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    for key in ["equivalent", "decided", "timed_out", "plans_equal", "histories_equal", "plans_only", "a", "b", "only_in_a", "only_in_b"] {
+        assert!(keys.contains(&key), "{key}: {v}");
+    }
     let out = run_compare(&["tests/data/toggle-in-2.cp", "tests/data/long_grounding.cp", "--timeout", "1"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("SATISFIABLE, shortest length 2, 8 models") && text.contains("UNDECIDED: the time limit stopped side B"), "{text}");
@@ -198,4 +203,86 @@ fn solver_options_apply_to_both_sides_or_to_one() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
         assert!(stderr.contains(says), "{args:?}: {stderr}");
     }
+}
+
+#[test]
+fn a_hand_written_sides_syntax_errors_are_listed_with_the_other_sides_errors() {
+    // The .lp side was parsed only when it was solved, after the other side's errors had ended
+    // the run: its own errors came one run later.
+    let out = run_compare(&["tests/data/syntax_error.lp", "tests/diagnostics/arity.cp"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("syntax_error.lp:3:9: error") && stderr.contains("arity.cp:7:8: error"), "{stderr}");
+    let out = run_compare(&["tests/data/no_step.lp", "tests/data/syntax_error.lp", "--maxstep", "2"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("no `#program step(t).` part") && stderr.contains("syntax_error.lp:3:9: error"), "{stderr}");
+}
+
+#[test]
+fn a_step_part_defining_the_next_state_is_an_input_error() {
+    // clingo's "redefinition of atom" came out as an internal failure (exit 4, "InternalError:
+    // Call to clingo_control_ground() failed").
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-defines-next-state.lp", "--maxstep", "4"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-defines-next-state.lp (ASP): the atom h(loc(a),table,2) is defined by two steps' parts"), "{stderr}");
+    assert!(!stderr.contains("InternalError"), "{stderr}");
+}
+
+#[test]
+fn an_interface_atom_outside_the_history_is_an_input_error() {
+    // h(flag,true,99) is dropped from the history of length 4 but doubled B's models: "model_count"
+    // 1 against 2, reported equivalent.
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-shown-outside-history.lp"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-shown-outside-history.lp (ASP): two of its models are one history of length 4"), "{stderr}");
+    // Shown actions only (plans compare) stay allowed.
+    let v = compare("encodings/manipulation.cp", "encodings/manipulation.lp", &["--scene", "scenes/instance1.toml", "--externals"]);
+    assert_eq!(v["equivalent"], true, "{v}");
+}
+
+#[test]
+fn a_hand_written_sides_includes_are_read_beside_it() {
+    // The text went to clingo as a string, whose relative includes clingo looks up from the
+    // working directory: "file could not be opened: blocks-goal.lp".
+    let v = compare("encodings/blocks.cp", "tests/data/include/blocks-main.lp", &[]);
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &true.into()), "{v}");
+}
+
+#[test]
+fn a_model_the_fully_enumerated_side_lacks_decides_a_partial_enumeration() {
+    // B has its one plan, enumerated to the end; A's two models include a plan B lacks. That
+    // was "decided": false with no witness, as if A's other models could make up for it.
+    let v = compare("tests/data/blocks-covered-moves.lp", "encodings/blocks.cp", &["--models", "2"]);
+    assert_eq!((&v["b"]["exhausted"], &v["a"]["exhausted"]), (&true.into(), &false.into()), "{v}");
+    assert_eq!((&v["decided"], &v["equivalent"]), (&true.into(), &false.into()), "{v}");
+    assert!(v["only_in_a"].is_object() && v["only_in_b"].is_null(), "only A's model is a witness: {v}");
+}
+
+#[test]
+fn interface_names_shown_as_terms_are_an_input_error() {
+    let out = run_compare(&["encodings/blocks.cp", "tests/data/blocks-shown-terms.lp", "--maxstep", "6", "--format", "json"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("blocks-shown-terms.lp:9: `#show h(…) : …` shows h/3 as a term"), "{stderr}");
+    assert!(out.stdout.is_empty(), "{}", String::from_utf8_lossy(&out.stdout));
+}
+
+#[test]
+fn a_scenes_problem_file_is_removed_when_compare_ends() {
+    // Every run with --scene left a directory causeway-compare-PID in the temporary directory.
+    let tmp = std::env::temp_dir().join(format!("causeway-compare-test-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_causeway"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TMPDIR", &tmp)
+        .args(["compare", "encodings/manipulation.cp", "encodings/manipulation.lp", "--scene", "scenes/instance1.toml", "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let left: Vec<_> = std::fs::read_dir(&tmp).unwrap().map(|e| e.unwrap().path()).collect();
+    std::fs::remove_dir_all(&tmp).unwrap();
+    assert!(left.is_empty(), "{left:?}");
 }
