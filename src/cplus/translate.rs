@@ -1126,7 +1126,9 @@ pub(super) fn scan_vars(lit: &str, binding: bool, bound: &mut BTreeSet<String>, 
                 all.insert(name.to_string());
                 let before = if i > 0 { b[i - 1] } else { b' ' };
                 let after = b.get(j).copied().unwrap_or(b' ');
-                if binding && matches!(before, b'(' | b',') && matches!(after, b',' | b')') {
+                // `-(X)` is arithmetic (unary minus), however deep: `(-(X)\2)` binds nothing.
+                let negated = before == b'(' && i >= 2 && b[i - 2] == b'-';
+                if binding && !negated && matches!(before, b'(' | b',') && matches!(after, b',' | b')') {
                     bound.insert(name.to_string());
                 }
             }
@@ -1524,4 +1526,25 @@ fn kind_name(k: ConstKind) -> &'static str {
 fn describe(c: &Constant, t: &Translator) -> String {
     let args: Vec<String> = c.args.iter().map(|d| t.desc.sorts[d.sort].name.clone()).collect();
     if args.is_empty() { c.name.clone() } else { format!("{}({})", c.name, args.join(",")) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::scan_vars;
+    use std::collections::BTreeSet;
+
+    fn bound(lit: &str) -> BTreeSet<String> {
+        let mut bound = BTreeSet::new();
+        scan_vars(lit, true, &mut bound, &mut BTreeSet::new());
+        bound
+    }
+
+    #[test]
+    fn arguments_bind_and_arithmetic_does_not() {
+        assert_eq!(bound("h(c,V,§)"), BTreeSet::from(["V".to_string()]));
+        assert_eq!(bound("sort(s,(V+1))"), BTreeSet::new());
+        // `-(D'1) mod 2` of a head value: the sort guard binds nothing, so D'1 needs its own
+        assert_eq!(bound("sort(s3,(((-(D'1)\\2)+2)\\2))"), BTreeSet::new());
+        assert_eq!(bound("sort(s3,-(D'1))"), BTreeSet::new());
+    }
 }
