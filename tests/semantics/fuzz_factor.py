@@ -11,7 +11,7 @@ negative sorts, rigid constants, attributes and valued actions, variables named 
 one another (V, V1, V10), constants inside value terms (dereferenced by the translator).
 
 usage: python3 tests/semantics/fuzz_factor.py [-v] [--seeds N] [--seed0 S] [--keep DIR]
-(default 200 seeds from 0; about 2 minutes on one core). A domain that differs, or that a
+(default 200 seeds from 0; 5 to 15 minutes on one core, mostly domains with many models). A domain that differs, or that a
 side could not answer (an error, a 30 s timeout), is kept in DIR (default a temporary
 directory) and its path printed; exit code 1 if any differed. Not in .ci/run (too slow)."""
 import json, os, random, subprocess, sys, tempfile
@@ -248,9 +248,9 @@ class Gen:
         if k == 'derefs':
             # Constants inside the value term: the translator reads them into variables.
             cs = r.sample(fl, r.randint(2, 3))
-            # (No unary minus: `-(c)` of a constant in a head value lacks a sort guard, an
-            # unsafe variable in both encodings, a translator bug apart from factoring.)
-            t = self.term(cs, 2, neg=False)
+            # (With unary minus: `-(c)` inside more arithmetic once lost its sort guard,
+            # tests/cplus/negated_value.cp.)
+            t = self.term(cs, 2)
             if not any(c in t for c in cs):
                 return None
             other = r.choice(fl)
