@@ -11,9 +11,10 @@ negative sorts, rigid constants, attributes and valued actions, variables named 
 one another (V, V1, V10), constants inside value terms (dereferenced by the translator).
 
 usage: python3 tests/semantics/fuzz_factor.py [-v] [--seeds N] [--seed0 S] [--keep DIR]
-(default 200 seeds from 0; 5 to 15 minutes on one core, mostly domains with many models). A domain that differs, or that a
-side could not answer (an error, a 30 s timeout), is kept in DIR (default a temporary
-directory) and its path printed; exit code 1 if any differed. Not in .ci/run (too slow)."""
+(default 200 seeds from 0; 5 to 15 minutes on one core, mostly in domains with many models).
+A domain that differs, or that a side could not answer (an error, a 30 s timeout), is kept in
+DIR (default a temporary directory) and its path printed; exit code 1 if any differed. Not in
+.ci/run (too slow). CAUSEWAY=… picks another binary."""
 import json, os, random, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
