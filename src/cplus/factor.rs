@@ -79,7 +79,9 @@ fn candidate(head: &str, body: &[String]) -> Option<Factoring> {
                     continue 'term;
                 }
             }
-            atoms.push(atom?);
+            // A value with no atom of its own: a smaller subterm may still do.
+            let Some(atom) = atom else { continue 'term };
+            atoms.push(atom);
         }
         atoms.sort_unstable();
         let mut bound = BTreeSet::new();
@@ -199,6 +201,18 @@ mod tests {
         );
         assert_eq!(head, "h(pos(Ax),(P+(F'1/2)),§)");
         assert_eq!(body, ["aux1(Ax,F'1,§-1)", "h(pos(Ax),P,§-1)", "sort(integer,(P+(F'1/2)))", "(P+(F'1/2)) >= -15", "sort(axis,Ax)", "sort(integer,P)"]);
+    }
+
+    #[test]
+    fn a_larger_subterm_with_a_value_of_no_atom_gives_way_to_a_smaller_one() {
+        // K is the law's own variable, over its sort: `(K+(V+V1))` cannot be factored, and
+        // the search for a subterm stopped there.
+        let (defs, head, _) = run(
+            "h(c,(K+(V+V1)),§)",
+            &["h(a,V,§)", "h(b,V1,§)", "h(d,P,§)", "(K+(V+V1)) > P", "sort(int,K)", "sort(int,V)", "sort(int,V1)", "sort(int,P)"],
+        );
+        assert_eq!(defs, ["aux1(F'1,§) :- h(a,V,§), h(b,V1,§), sort(int,V), sort(int,V1), F'1 = (V+V1)."]);
+        assert_eq!(head, "h(c,(K+F'1),§)");
     }
 
     #[test]
