@@ -14,10 +14,10 @@ struct Entry {
 /// Set `key` to `value` (JSON text) in each listed entry of the top-level array: in place where
 /// the member exists, appended as the entry's last member where it does not.
 pub fn set_members(text: &str, edits: &[(usize, &str, String)]) -> Result<String, String> {
-    let entries = entries(text.as_bytes())?;
+    let elements = elements(text.as_bytes())?;
     let mut splices: Vec<(Range<usize>, String)> = Vec::new();
     for (index, key, value) in edits {
-        let entry = entries.get(*index).ok_or_else(|| format!("entry {index} is not an object"))?;
+        let entry = elements.get(*index).and_then(|(_, e)| e.as_ref()).ok_or_else(|| format!("entry {index} is not an object"))?;
         splices.push(match entry.members.iter().find(|(k, _)| k == key) {
             Some((_, span)) => (span.clone(), value.clone()),
             None => {
@@ -45,27 +45,12 @@ pub type ElementAt = (usize, Vec<(String, usize)>);
 /// Where each element of the top-level array starts (a byte offset), and for an object where
 /// each member's value starts, so that discovery can locate a bad entry or value.
 pub fn element_positions(text: &str) -> Result<Vec<ElementAt>, String> {
-    let b = text.as_bytes();
-    let mut i = skip_space(b, 0);
-    if b.get(i) != Some(&b'[') {
-        return Err("not a JSON array".into());
-    }
-    let mut out = Vec::new();
-    i = skip_space(b, i + 1);
-    while i < b.len() && b[i] != b']' {
-        let end = value_end(b, i)?;
-        let members = if b[i] == b'{' { object(b, i)?.members.into_iter().map(|(k, v)| (k, v.start)).collect() } else { Vec::new() };
-        out.push((i, members));
-        i = skip_space(b, end);
-        if b.get(i) == Some(&b',') {
-            i = skip_space(b, i + 1);
-        }
-    }
-    Ok(out)
+    let members = |e: Option<Entry>| e.map_or_else(Vec::new, |e| e.members.into_iter().map(|(k, v)| (k, v.start)).collect());
+    Ok(elements(text.as_bytes())?.into_iter().map(|(at, e)| (at, members(e))).collect())
 }
 
-/// The objects of a top-level array, in order (discovery has refused other elements).
-fn entries(b: &[u8]) -> Result<Vec<Entry>, String> {
+/// The elements of the top-level array, in order: where each starts, and each object's members.
+fn elements(b: &[u8]) -> Result<Vec<(usize, Option<Entry>)>, String> {
     let mut i = skip_space(b, 0);
     if b.get(i) != Some(&b'[') {
         return Err("not a JSON array".into());
@@ -74,9 +59,7 @@ fn entries(b: &[u8]) -> Result<Vec<Entry>, String> {
     i = skip_space(b, i + 1);
     while i < b.len() && b[i] != b']' {
         let end = value_end(b, i)?;
-        if b[i] == b'{' {
-            out.push(object(b, i)?);
-        }
+        out.push((i, if b[i] == b'{' { Some(object(b, i)?) } else { None }));
         i = skip_space(b, end);
         if b.get(i) == Some(&b',') {
             i = skip_space(b, i + 1);
