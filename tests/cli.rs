@@ -566,10 +566,16 @@ fn a_dump_has_the_histories_of_a_domain_whose_atoms_are_defined_in_later_parts()
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!((v["maxstep"].as_u64(), v["model_count"].as_u64()), (Some(3), Some(16)));
+    assert_eq!(histories_in_dump(&path), "16");
+}
+
+/// The histories clingo counts in a ground-program dump, as `causeway clingo DUMP 0
+/// --project=show` prints them (`Models : N`); the dump is removed.
+fn histories_in_dump(path: &std::path::Path) -> String {
     let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
-    let _ = std::fs::remove_file(&path);
+    let _ = std::fs::remove_file(path);
     let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
-    assert_eq!(models.split_whitespace().nth(2), Some("16"), "{out}");
+    models.split_whitespace().nth(2).unwrap_or_else(|| panic!("{out}")).to_string()
 }
 
 /// An ASP block's `#external` is false in the search (its default); the dump wrote every
@@ -581,10 +587,7 @@ fn a_dump_keeps_an_asp_blocks_external_false() {
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["model_count"], 2);
-    let (_, out, err) = causeway(&["clingo", path.to_str().unwrap(), "0", "--project=show", "-q"]);
-    let _ = std::fs::remove_file(&path);
-    let models = out.lines().find(|l| l.starts_with("Models")).unwrap_or_else(|| panic!("{out}{err}"));
-    assert_eq!(models.split_whitespace().nth(2), Some("2"), "{out}");
+    assert_eq!(histories_in_dump(&path), "2");
 }
 
 /// `--stats` adds `clingo` and `horizons` to the JSON; an answer the watchdog prints while
