@@ -214,11 +214,10 @@ fn prepare(side: &Side, req: &Request) -> Result<Prepared, CompareError> {
                 )));
             }
             if let Some((line, term)) = shown_interface_term(&text) {
+                let arity = if term == "r" { 2 } else { 3 };
                 return Err(CompareError::Input(format!(
-                    "{}:{line}: `#show {term}(…) : …` shows {term}/{} as a term, and compare counts histories on the atoms h/3, o/3 and r/2 (`#project`), which a shown term is not (the side would count one model): derive the atoms and `#show {term}/{}.`",
+                    "{}:{line}: `#show {term}(…) : …` shows {term}/{arity} as a term, and compare counts histories on the atoms h/3, o/3 and r/2 (`#project`), which a shown term is not (the side would count one model): derive the atoms and `#show {term}/{arity}.`",
                     file.display(),
-                    if term == "r" { 2 } else { 3 },
-                    if term == "r" { 2 } else { 3 },
                 )));
             }
             // `#program` directives inside the text declare the parts. Models are counted on the
@@ -320,16 +319,7 @@ fn includes_beside(text: &str, dir: &Path) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
-        if let Some(comment) = rest.strip_prefix("%*") {
-            let end = comment.find("*%").map_or(rest.len(), |i| i + 4);
-            out.push_str(&rest[..end]);
-            rest = &rest[end..];
-        } else if c == '%' {
-            let end = rest.find('\n').unwrap_or(rest.len());
-            out.push_str(&rest[..end]);
-            rest = &rest[end..];
-        } else if c == '"' {
-            let end = string_end(rest);
+        if let Some(end) = opaque_len(rest) {
             out.push_str(&rest[..end]);
             rest = &rest[end..];
         } else if let Some(after) = rest.strip_prefix("#include") {
@@ -354,6 +344,20 @@ fn includes_beside(text: &str, dir: &Path) -> String {
     out
 }
 
+/// The length of the comment or string literal `rest` begins with, if it begins with one: what
+/// the scanners of a hand-written text pass over whole.
+fn opaque_len(rest: &str) -> Option<usize> {
+    if let Some(comment) = rest.strip_prefix("%*") {
+        Some(comment.find("*%").map_or(rest.len(), |i| i + 4))
+    } else if rest.starts_with('%') {
+        Some(rest.find('\n').unwrap_or(rest.len()))
+    } else if rest.starts_with('"') {
+        Some(string_end(rest))
+    } else {
+        None
+    }
+}
+
 /// The length of the string literal `s` begins with, its quotes included (to the end of the
 /// text if it is not closed).
 fn string_end(s: &str) -> usize {
@@ -374,12 +378,8 @@ fn shown_interface_term(text: &str) -> Option<(usize, &'static str)> {
     let mut line = 1;
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
-        let skip = if let Some(comment) = rest.strip_prefix("%*") {
-            comment.find("*%").map_or(rest.len(), |i| i + 4)
-        } else if c == '%' {
-            rest.find('\n').unwrap_or(rest.len())
-        } else if c == '"' {
-            string_end(rest)
+        let skip = if let Some(n) = opaque_len(rest) {
+            n
         } else if let Some(after) = rest.strip_prefix("#show") {
             let shown = after.trim_start();
             for term in ["h", "o", "r"] {
