@@ -278,7 +278,7 @@ const GUARDED: [&str; 6] = ["enum-mode", "models", "project", "solve-limit", "st
 
 /// `--NAME[=V]` with NAME a prefix of exactly one guarded option, under that option's full name;
 /// anything else as it is.
-fn full_name(arg: &str) -> String {
+pub fn full_name(arg: &str) -> String {
     let Some(rest) = arg.strip_prefix("--") else { return arg.to_string() };
     let (name, value) = rest.split_once('=').map_or((rest, None), |(n, v)| (n, Some(v)));
     let hits: Vec<&str> = GUARDED.iter().copied().filter(|g| g.starts_with(name)).collect();

@@ -197,7 +197,7 @@ fn solver_options_apply_to_both_sides_or_to_one() {
     let v = compare("encodings/hanoi.cp", "encodings/hanoi.lp", &["--maxstep", "9", "--solver-args", "-t 2"]);
     assert_eq!((&v["equivalent"], &v["a"]["model_count"], &v["b"]["model_count"]), (&true.into(), &95.into(), &95.into()), "{v}");
     // What compare counts with is its own; clingo's own complaints are usage errors too.
-    for (args, says) in [(["--solver-args-a", "--project=show"], "projects each side"), (["--solver-args", "-n 3"], "causeway's own option"), (["--solver-args", "--bogus"], "unknown option")] {
+    for (args, says) in [(["--solver-args-a", "--project=show"], "projects each side"), (["--solver-args-b", "--proj=show"], "projects each side"), (["--solver-args", "-n 3"], "causeway's own option"), (["--solver-args", "--bogus"], "unknown option")] {
         let out = run_compare(&[&["encodings/hanoi.cp", "encodings/hanoi.lp", "--maxstep", "9"][..], &args[..]].concat());
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");

@@ -183,7 +183,8 @@ fn solver_args(args: &CompareArgs) -> Result<[Vec<String>; 2], String> {
     let side = |own: &Option<super::SolverArgs>| [shared.clone(), words(own)].concat();
     let sides = [side(&args.solver_args_a), side(&args.solver_args_b)];
     for a in sides.iter().flatten() {
-        if a.starts_with("--project") {
+        // Under the full name clingo reads it as (`--proj=show` is `--project=show`).
+        if crate::solve::full_name(a).starts_with("--project") {
             return Err(format!("`{a}`: compare projects each side on its fluent and action atoms to count histories; a projection of its own would change what is compared"));
         }
     }
