@@ -42,21 +42,18 @@ fn update_cp(file: &PathBuf, items: &[(&Case, &CaseResult)], stuck: &mut Vec<Stu
     let bytes = std::fs::read(file).map_err(|e| format!("{}: {e}", file.display()))?;
     // Not UTF-8 (the run's own error says where): rewriting its lines would change bytes that
     // are not expectations, and stopping here would leave the other files not updated.
-    let Ok(text) = String::from_utf8(bytes) else {
+    let Ok(whole) = String::from_utf8(bytes) else {
         stuck.extend(items.iter().map(|(case, _)| (case.name.clone(), "the file is not UTF-8 text")));
         return Ok(());
     };
     // A byte-order mark stays where it is, before the first line, whatever that line becomes.
-    let (bom, text) = match text.strip_prefix('\u{feff}') {
-        Some(rest) => ("\u{feff}", rest.to_string()),
-        None => ("", text),
-    };
-    let directives = parse_directives(&text).map_err(|(line, col, msg)| format!("{}:{line}:{col}: {msg}", file.display()))?;
+    let (bom, text) = split_bom(&whole);
+    let directives = parse_directives(text).map_err(|(line, col, msg)| format!("{}:{line}:{col}: {msg}", file.display()))?;
     // Only expectation lines change: every line keeps its own ending (LF, CRLF or CR), new lines
     // take the file's first one, and a file without a final line ending stays without one.
-    let ending = lines_with_endings(&text).map(|(_, e)| e).find(|e| !e.is_empty()).unwrap_or("\n");
-    let final_ending = lines_with_endings(&text).last().is_some_and(|(_, e)| !e.is_empty());
-    let mut lines: Vec<Option<(String, &str)>> = lines_with_endings(&text).map(|(l, e)| Some((l.to_string(), e))).collect();
+    let ending = lines_with_endings(text).map(|(_, e)| e).find(|e| !e.is_empty()).unwrap_or("\n");
+    let final_ending = lines_with_endings(text).last().is_some_and(|(_, e)| !e.is_empty());
+    let mut lines: Vec<Option<(String, &str)>> = lines_with_endings(text).map(|(l, e)| Some((l.to_string(), e))).collect();
     let mut new_diags = None;
     for (case, r) in items {
         let expected = match &case.check {
@@ -165,7 +162,12 @@ fn update_json(file: &PathBuf, items: &[(usize, &Case, &CaseResult)], stuck: &mu
         }
     }
     // A byte-order mark stays, before the edited text.
-    let (bom, json) = text.strip_prefix('\u{feff}').map_or(("", text.as_str()), |rest| ("\u{feff}", rest));
+    let (bom, json) = split_bom(&text);
     let out = bom.to_string() + &set_members(json, &edits).map_err(|e| format!("{}: {e}", file.display()))?;
     std::fs::write(file, out).map_err(|e| format!("{}: {e}", file.display()))
+}
+
+/// A text's byte-order mark (or nothing) and the text after it: an update keeps the mark.
+fn split_bom(text: &str) -> (&'static str, &str) {
+    text.strip_prefix('\u{feff}').map_or(("", text), |rest| ("\u{feff}", rest))
 }
