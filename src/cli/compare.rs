@@ -70,22 +70,10 @@ pub struct CompareArgs {
 }
 
 pub fn run(args: CompareArgs) -> ExitCode {
-    let maxstep = match args.maxstep.as_deref().map(parse_maxstep).transpose() {
-        Ok(m) => m,
-        Err(e) => {
-            eprintln!("causeway: {e}");
-            return ExitCode::from(super::EXIT_USAGE);
-        }
-    };
-    let (a, b) = match sides(&args) {
-        Ok(sides) => sides,
-        Err(e) => {
-            eprintln!("causeway: {e}");
-            return ExitCode::from(super::EXIT_USAGE);
-        }
-    };
-    let solver_args = match solver_args(&args) {
-        Ok(s) => s,
+    // The options; the first one at fault ends the run as a usage error.
+    let options = || Ok::<_, String>((args.maxstep.as_deref().map(parse_maxstep).transpose()?, sides(&args)?, solver_args(&args)?));
+    let (maxstep, (a, b), solver_args) = match options() {
+        Ok(o) => o,
         Err(e) => {
             eprintln!("causeway: {e}");
             return ExitCode::from(super::EXIT_USAGE);
