@@ -251,7 +251,8 @@ fn side_json(s: &SideReport, stats: bool) -> serde_json::Value {
         "choices": a.stats.choices, "conflicts": a.stats.conflicts,
     });
     if stats {
-        v["stats"] = json!({"clingo": a.stats.clingo.clone().unwrap_or_default(), "horizons": a.stats.horizons});
+        v["stats"] = json!({});
+        super::solve::add_solver_stats(&mut v["stats"], &a.stats);
     }
     v
 }

@@ -263,8 +263,7 @@ pub fn run_solve(args: SolveArgs) -> ExitCode {
         Format::Json => {
             let mut v = answer_json(&query.label, &answer);
             if args.stats {
-                v["stats"]["clingo"] = answer.stats.clingo.clone().unwrap_or_default();
-                v["stats"]["horizons"] = json!(answer.stats.horizons);
+                add_solver_stats(&mut v["stats"], &answer.stats);
             }
             say!("{v}");
         }
@@ -413,7 +412,8 @@ fn print_unanswered(start: Instant, format: Format, progress: &Progress, ended: 
         tried: progress.tried(),
         models: Vec::new(),
         exhausted: false,
-        stats: crate::solve::Stats { total_s: start.elapsed().as_secs_f64(), ..Default::default() },
+        // clingo's statistics cannot be read while it grounds; the lengths decided before can.
+        stats: crate::solve::Stats { total_s: start.elapsed().as_secs_f64(), horizons: progress.horizons(), ..Default::default() },
         rejected: 0,
         nogoods: 0,
         solver_calls: 0,
@@ -423,11 +423,9 @@ fn print_unanswered(start: Instant, format: Format, progress: &Progress, ended: 
     match format {
         Format::Json => {
             let mut v = answer_json(&label, &answer);
-            // The keys `--stats` adds, as after a search that returned: clingo's statistics
-            // cannot be read while it grounds, the lengths decided before can.
+            // The keys `--stats` adds, as after a search that returned.
             if STATS.load(Ordering::SeqCst) {
-                v["stats"]["clingo"] = serde_json::Value::Null;
-                v["stats"]["horizons"] = json!(progress.horizons());
+                add_solver_stats(&mut v["stats"], &answer.stats);
             }
             say!("{v}")
         }
@@ -450,6 +448,13 @@ pub fn answer_json(label: &str, a: &Answer) -> serde_json::Value {
             "atoms": s.atoms, "rules": s.rules, "choices": s.choices, "conflicts": s.conflicts,
         },
     })
+}
+
+/// The keys `--stats` adds to a JSON answer's statistics: clingo's own tree (null where it could
+/// not be read) and the cost of each length tried.
+pub fn add_solver_stats(v: &mut serde_json::Value, s: &crate::solve::Stats) {
+    v["clingo"] = s.clingo.clone().unwrap_or_default();
+    v["horizons"] = json!(s.horizons);
 }
 
 /// `ended` says, for an UNKNOWN answer, what ended the search: `timed out`, `interrupted`, …
